@@ -1,0 +1,108 @@
+# DPD-ROT: rotational DPD for Brownian colloidal suspensions, as a LAMMPS plugin.
+#
+#   cmake -S . -B build -DLAMMPS_PREFIX=<LAMMPS install prefix> [-DLAMMPS_SOURCE_DIR=<tree>]
+#   cmake --build build          -> build/dpdrotplugin.so, build/lmp, unit tests
+#
+# LAMMPS_PREFIX is the prefix that scripts/setup.sh installs (it holds lib/cmake/LAMMPS,
+# bin/lmp and a copy of the source tree in share/lammps-src). A user's own LAMMPS
+# works too: its install prefix as LAMMPS_PREFIX (or its lib/cmake/LAMMPS folder as
+# LAMMPS_DIR) and its source tree as LAMMPS_SOURCE_DIR.
+cmake_minimum_required(VERSION 3.16)
+project(dpdrot VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "Build out of source: cmake -S . -B build")
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+set(LAMMPS_PREFIX "" CACHE PATH "Install prefix of the LAMMPS to build against")
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (top or src/); default LAMMPS_PREFIX/share/lammps-src")
+option(DPDROT_TESTS "Build the C++ unit tests" ON)
+
+# --- LAMMPS: settings (LAMMPS_SMALLBIG, MPI) from its exported target ------------
+find_package(LAMMPS CONFIG REQUIRED HINTS ${LAMMPS_PREFIX}/lib/cmake/LAMMPS)
+get_filename_component(LAMMPS_INSTALL_PREFIX ${LAMMPS_DIR}/../../.. ABSOLUTE)
+if(NOT LAMMPS_SOURCE_DIR)
+  set(LAMMPS_SOURCE_DIR ${LAMMPS_INSTALL_PREFIX}/share/lammps-src)
+endif()
+if(EXISTS ${LAMMPS_SOURCE_DIR}/src/lammps.h)
+  set(LAMMPS_HEADER_DIR ${LAMMPS_SOURCE_DIR}/src)
+elseif(EXISTS ${LAMMPS_SOURCE_DIR}/lammps.h)
+  set(LAMMPS_HEADER_DIR ${LAMMPS_SOURCE_DIR})
+else()
+  message(FATAL_ERROR "No LAMMPS headers in LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}")
+endif()
+get_filename_component(LAMMPS_TOP ${LAMMPS_HEADER_DIR}/.. ABSOLUTE)
+get_target_property(LAMMPS_LIBRARY LAMMPS::lammps IMPORTED_LOCATION_RELEASE)
+if(NOT LAMMPS_LIBRARY)
+  get_target_property(LAMMPS_LIBRARY LAMMPS::lammps IMPORTED_LOCATION)
+endif()
+get_filename_component(LAMMPS_LIBDIR ${LAMMPS_LIBRARY} DIRECTORY)
+find_program(LAMMPS_BINARY NAMES lmp lmp_mpi HINTS ${LAMMPS_LIBDIR}/../bin ${LAMMPS_INSTALL_PREFIX}/bin NO_DEFAULT_PATH)
+if(NOT LAMMPS_BINARY)
+  message(FATAL_ERROR "No lmp binary beside ${LAMMPS_LIBRARY}")
+endif()
+
+# /omp styles need the OPENMP package's headers in the tree and OpenMP itself
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND AND EXISTS ${LAMMPS_HEADER_DIR}/OPENMP/thr_omp.h)
+  set(DPDROT_OPENMP ON)
+else()
+  set(DPDROT_OPENMP OFF)
+  message(STATUS "DPD-ROT: building without the /omp styles")
+endif()
+
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+
+# --- the physics, header-only: kernel + noise ---------------------------------------
+add_library(dpdrot_kernel INTERFACE)
+target_include_directories(dpdrot_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
+
+# --- the plugin ---------------------------------------------------------------------
+set(DPDROT_SOURCES src/dpdrotplugin.cpp src/pair_dpd_rot.cpp)
+if(DPDROT_OPENMP)
+  list(APPEND DPDROT_SOURCES src/pair_dpd_rot_omp.cpp)
+endif()
+add_library(dpdrotplugin MODULE ${DPDROT_SOURCES})
+target_include_directories(dpdrotplugin PRIVATE ${LAMMPS_HEADER_DIR})
+target_link_libraries(dpdrotplugin PRIVATE LAMMPS::lammps dpdrot_kernel)
+target_compile_options(dpdrotplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+if(DPDROT_OPENMP)
+  target_include_directories(dpdrotplugin PRIVATE ${LAMMPS_HEADER_DIR}/OPENMP)
+  target_compile_definitions(dpdrotplugin PRIVATE DPDROT_HAVE_OPENMP)
+  target_link_libraries(dpdrotplugin PRIVATE OpenMP::OpenMP_CXX)
+endif()
+set_target_properties(dpdrotplugin PROPERTIES PREFIX "" SUFFIX ".so"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# --- launcher: build/lmp runs the matching LAMMPS from any directory and under mpirun
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/scripts/lmp.in ${CMAKE_BINARY_DIR}/lmp
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                   WORLD_READ WORLD_EXECUTE @ONLY)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/scripts/env.sh.in ${CMAKE_BINARY_DIR}/env.sh @ONLY)
+
+# --- tests ----------------------------------------------------------------------------
+if(DPDROT_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  add_executable(test_kernel unittest/test_kernel.cpp)
+  target_link_libraries(test_kernel PRIVATE dpdrot_kernel Eigen3::Eigen GTest::gtest_main)
+  include(GoogleTest)
+  gtest_discover_tests(test_kernel)
+  find_program(SYSTEM_PYTHON /usr/bin/python3 NO_DEFAULT_PATH)
+  if(NOT SYSTEM_PYTHON)
+    set(SYSTEM_PYTHON python3)
+  endif()
+  add_test(NAME pytest
+    COMMAND ${SYSTEM_PYTHON} -m pytest -q -ra ${CMAKE_CURRENT_SOURCE_DIR}/unittest
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(pytest PROPERTIES ENVIRONMENT "DPDROT_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 3000)
+endif()

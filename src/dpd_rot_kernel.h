@@ -1,0 +1,225 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DPD-ROT: rotational dissipative particle dynamics for LAMMPS.
+
+   Per-pair physics of Pan, Caswell & Karniadakis, Langmuir 26 (2010) 133
+   (formulation of Pan, Pivkin & Karniadakis, EPL 84 (2008) 10012).
+
+   Header-only and free of LAMMPS types, in the manner of HOOMD-blue's pair
+   evaluators: the serial and OpenMP pair styles and the unit tests all call
+   evaluate_pair(), so there is exactly one copy of the physics.
+------------------------------------------------------------------------- */
+
+#ifndef DPDROT_KERNEL_H
+#define DPDROT_KERNEL_H
+
+#include <cmath>
+
+namespace DPDRot {
+
+// Conservative force law: none, standard DPD (eq 5), exponential colloid (eq 12).
+enum Conservative : int { CONS_NONE = 0, CONS_LINEAR = 1, CONS_EXP = 2, CONS_COUNT = 3 };
+// Envelope exponent s of f(r) = (1 - r/rc)^s: the common values avoid pow().
+enum Envelope : int { ENV_ONE = 0, ENV_HALF = 1, ENV_QUARTER = 2, ENV_GENERAL = 3, ENV_COUNT = 4 };
+
+inline int envelope_kind(double s)
+{
+  if (s == 1.0) return ENV_ONE;
+  if (s == 0.5) return ENV_HALF;
+  if (s == 0.25) return ENV_QUARTER;
+  return ENV_GENERAL;
+}
+
+// Coefficients of one type pair, precomputed once per init.
+struct PairCoeffs {
+  double a = 0.0;         // conservative amplitude
+  double b = 0.0;         // exponential steepness (CONS_EXP)
+  double gammaC = 0.0;    // central friction
+  double gammaS = 0.0;    // shear friction
+  double sigmaC = 0.0;    // sqrt(2 kT gammaC)
+  double sigmaS = 0.0;    // sqrt(2 kT gammaS)
+  double s = 1.0;         // envelope exponent
+  double rc = 1.0;        // cutoff
+  double rcinv = 1.0;     // 1/rc
+  double exp_amp = 0.0;   // a / (1 - e^-b)
+  double exp_tail = 0.0;  // e^-b
+
+  void finalize(double kT)
+  {
+    sigmaC = std::sqrt(2.0 * kT * gammaC);
+    sigmaS = std::sqrt(2.0 * kT * gammaS);
+    rcinv = 1.0 / rc;
+    if (b > 0.0) {
+      exp_tail = std::exp(-b);
+      exp_amp = a / (1.0 - exp_tail);
+    } else {
+      exp_tail = exp_amp = 0.0;
+    }
+  }
+};
+
+// Inputs of one pair. del = x_i - x_j, dv = v_i - v_j; wi, wj angular velocities;
+// lam_ij = R_i/(R_i+R_j), lam_ji = 1 - lam_ij; noise_scale = 1/sqrt(dt).
+// Noise: xi_par is a unit Gaussian (symmetric in i,j); the perpendicular noise is the
+// projection (1 - ee) xi of an independent isotropic unit 3-vector xi (antisymmetric
+// in i,j), i.e. a 2-D unit Gaussian in the plane normal to e_ij. Then F~_ji = -F~_ij.
+struct PairState {
+  double del[3];
+  double rsq;
+  double dv[3];
+  double wi[3];
+  double wj[3];
+  double lam_ij;
+  double lam_ji;
+  double xi_par;
+  double xi[3];
+  double noise_scale;
+};
+
+// Result: force on i (on j it is -f), torques on i and j (set only by shear
+// kernels), and the conservative energy (set only when ENERGY).
+struct PairResult {
+  double f[3];
+  double ti[3];
+  double tj[3];
+  double energy;
+};
+
+template <int ENV> inline void envelope(double wd, double s, double &f, double &f2)
+{
+  if (ENV == ENV_ONE) {
+    f = wd;
+    f2 = wd * wd;
+  } else if (ENV == ENV_HALF) {
+    f = std::sqrt(wd);
+    f2 = wd;
+  } else if (ENV == ENV_QUARTER) {
+    f2 = std::sqrt(wd);
+    f = std::sqrt(f2);
+  } else {
+    f = std::pow(wd, s);
+    f2 = f * f;
+  }
+}
+
+// Conservative force magnitude F(r) along e_ij (positive = repulsive) and, if
+// wanted, the energy that vanishes at rc with dE/dr = -F.
+template <int CONS, bool ENERGY>
+inline double conservative(const PairCoeffs &c, double r, double wd, double &energy)
+{
+  if (CONS == CONS_LINEAR) {
+    if (ENERGY) energy = 0.5 * c.a * c.rc * wd * wd;
+    return c.a * wd;
+  } else if (CONS == CONS_EXP) {
+    const double ex = std::exp(-c.b * r * c.rcinv);
+    if (ENERGY)
+      energy = c.exp_amp * ((c.rc / c.b) * (ex - c.exp_tail) - c.exp_tail * (c.rc - r));
+    return c.exp_amp * (ex - c.exp_tail);
+  }
+  if (ENERGY) energy = 0.0;
+  return 0.0;
+}
+
+// Full pair interaction of eqs (1)-(12), for rsq < rc^2 and r > 0.
+//   central:  [F^C - gammaC f^2 (v.e) + sigmaC f xi_par / sqrt(dt)] e
+//   shear:    -gammaS f^2 u_perp + sigmaS f (1 - ee) xi / sqrt(dt),
+//             u_perp = v_perp + r_ij x (lam_ij W_i + lam_ji W_j)
+//   torques:  T_i = -lam_ij r_ij x F,  T_j = -lam_ji r_ij x F  (only the shear part
+//             has a moment arm).
+// SHEAR = false is standard DPD: no perpendicular force, no torque.
+template <int CONS, int ENV, bool SHEAR, bool ENERGY>
+inline void evaluate_pair(const PairCoeffs &c, const PairState &p, PairResult &out)
+{
+  const double r = std::sqrt(p.rsq);
+  const double rinv = 1.0 / r;
+  const double ex = p.del[0] * rinv, ey = p.del[1] * rinv, ez = p.del[2] * rinv;
+  const double wd = 1.0 - r * c.rcinv;
+  double f, f2;
+  envelope<ENV>(wd, c.s, f, f2);
+
+  const double vpar = p.dv[0] * ex + p.dv[1] * ey + p.dv[2] * ez;
+  double energy = 0.0;
+  const double fcons = conservative<CONS, ENERGY>(c, r, wd, energy);
+  const double fpar = fcons - c.gammaC * f2 * vpar + c.sigmaC * f * p.xi_par * p.noise_scale;
+
+  out.f[0] = fpar * ex;
+  out.f[1] = fpar * ey;
+  out.f[2] = fpar * ez;
+  out.energy = energy;
+
+  if (SHEAR) {
+    // spin contribution w = lam_ij W_i + lam_ji W_j, then u_perp = v - (v.e)e + r_ij x w
+    const double wx = p.lam_ij * p.wi[0] + p.lam_ji * p.wj[0];
+    const double wy = p.lam_ij * p.wi[1] + p.lam_ji * p.wj[1];
+    const double wz = p.lam_ij * p.wi[2] + p.lam_ji * p.wj[2];
+    const double ux = p.dv[0] - vpar * ex + (p.del[1] * wz - p.del[2] * wy);
+    const double uy = p.dv[1] - vpar * ey + (p.del[2] * wx - p.del[0] * wz);
+    const double uz = p.dv[2] - vpar * ez + (p.del[0] * wy - p.del[1] * wx);
+    const double drag = c.gammaS * f2;
+    const double kick = c.sigmaS * f * p.noise_scale;
+    const double xin = p.xi[0] * ex + p.xi[1] * ey + p.xi[2] * ez;
+    const double fsx = -drag * ux + kick * (p.xi[0] - xin * ex);
+    const double fsy = -drag * uy + kick * (p.xi[1] - xin * ey);
+    const double fsz = -drag * uz + kick * (p.xi[2] - xin * ez);
+    out.f[0] += fsx;
+    out.f[1] += fsy;
+    out.f[2] += fsz;
+
+    // r_ij x F_shear, shared by both torques
+    const double mx = p.del[1] * fsz - p.del[2] * fsy;
+    const double my = p.del[2] * fsx - p.del[0] * fsz;
+    const double mz = p.del[0] * fsy - p.del[1] * fsx;
+    out.ti[0] = -p.lam_ij * mx;
+    out.ti[1] = -p.lam_ij * my;
+    out.ti[2] = -p.lam_ij * mz;
+    out.tj[0] = -p.lam_ji * mx;
+    out.tj[1] = -p.lam_ji * my;
+    out.tj[2] = -p.lam_ji * mz;
+  }
+}
+
+// lam_ij = R_i/(R_i+R_j), with 1/2 when both radii vanish.
+inline double lambda_weight(double ri, double rj)
+{
+  const double sum = ri + rj;
+  return sum > 0.0 ? ri / sum : 0.5;
+}
+
+// Runtime-to-compile-time dispatch: one switch per pair, each case an inlined
+// specialisation, so a pair pays only for the terms its coefficients switch on.
+inline int kernel_kind(int cons, int env, bool shear)
+{
+  return (cons * ENV_COUNT + env) * 2 + (shear ? 1 : 0);
+}
+constexpr int KERNEL_KINDS = CONS_COUNT * ENV_COUNT * 2;
+
+template <bool ENERGY>
+inline void evaluate_pair_kind(int kind, const PairCoeffs &c, const PairState &p, PairResult &out)
+{
+#define DPDROT_CASE(CONS, ENV)                                         \
+  case (CONS * ENV_COUNT + ENV) * 2:                                   \
+    evaluate_pair<CONS, ENV, false, ENERGY>(c, p, out);                \
+    break;                                                             \
+  case (CONS * ENV_COUNT + ENV) * 2 + 1:                               \
+    evaluate_pair<CONS, ENV, true, ENERGY>(c, p, out);                 \
+    break;
+#define DPDROT_CASES(CONS)                                             \
+  DPDROT_CASE(CONS, ENV_ONE)                                           \
+  DPDROT_CASE(CONS, ENV_HALF)                                          \
+  DPDROT_CASE(CONS, ENV_QUARTER)                                       \
+  DPDROT_CASE(CONS, ENV_GENERAL)
+  switch (kind) {
+    DPDROT_CASES(CONS_NONE)
+    DPDROT_CASES(CONS_LINEAR)
+    DPDROT_CASES(CONS_EXP)
+    default:
+      break;
+  }
+#undef DPDROT_CASES
+#undef DPDROT_CASE
+}
+
+inline bool kind_has_shear(int kind) { return (kind & 1) != 0; }
+
+}    // namespace DPDRot
+
+#endif

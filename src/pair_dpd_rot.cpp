@@ -1,0 +1,433 @@
+/* ----------------------------------------------------------------------
+   DPD-ROT: pair style dpd/rot.
+
+   Rotational DPD with central and shear dissipation, rotational coupling with
+   the lambda_ij = R_i/(R_i+R_j) weights, the (1 - r/rc)^s envelope and a linear
+   or exponential conservative force, after Pan, Caswell & Karniadakis,
+   Langmuir 26 (2010) 133. The physics of one pair is DPDRot::evaluate_pair
+   (dpd_rot_kernel.h); the noise is counter-based (dpd_rot_noise.h).
+------------------------------------------------------------------------- */
+
+#include "pair_dpd_rot.h"
+#include "pair_dpd_rot_impl.h"
+
+#include "atom.h"
+#include "citeme.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static const char cite_pair_dpd_rot[] =
+    "pair dpd/rot command: doi:10.1021/la902205x\n\n"
+    "@Article{Pan10,\n"
+    " author = {W. Pan and B. Caswell and G. E. Karniadakis},\n"
+    " title = {Rheology, Microstructure and Migration in Brownian Colloidal Suspensions},\n"
+    " journal = {Langmuir},\n"
+    " year = 2010,\n"
+    " volume = 26,\n"
+    " pages = {133--142}\n"
+    "}\n\n";
+
+/* ---------------------------------------------------------------------- */
+
+PairDPDRot::PairDPDRot(LAMMPS *lmp) :
+    Pair(lmp), temperature(0.0), cut_global(0.0), seed(0), noise_kind(DPDRot::NOISE_GAUSSIAN),
+    a(nullptr), gammaC(nullptr), gammaS(nullptr), sexp(nullptr), bexp(nullptr), cut(nullptr),
+    expflag(nullptr)
+{
+  if (lmp->citeme) lmp->citeme->add(cite_pair_dpd_rot);
+  writedata = 1;
+  // the virial of noncentral pair forces must come from the pair loop itself
+  no_virial_fdotr_compute = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairDPDRot::~PairDPDRot()
+{
+  if (copymode) return;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(a);
+    memory->destroy(gammaC);
+    memory->destroy(gammaS);
+    memory->destroy(sexp);
+    memory->destroy(bexp);
+    memory->destroy(cut);
+    memory->destroy(expflag);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDPDRot::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int inum = list->inum;
+  auto tally = [&](int i, int j, double evdwl, double fx, double fy, double fz, double dx,
+                   double dy, double dz) {
+    ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, dx, dy, dz);
+  };
+
+  eval_dispatch(0, inum, f, torque, tally);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDPDRot::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(a, n + 1, n + 1, "pair:a");
+  memory->create(gammaC, n + 1, n + 1, "pair:gammaC");
+  memory->create(gammaS, n + 1, n + 1, "pair:gammaS");
+  memory->create(sexp, n + 1, n + 1, "pair:s");
+  memory->create(bexp, n + 1, n + 1, "pair:b");
+  memory->create(cut, n + 1, n + 1, "pair:cut");
+  memory->create(expflag, n + 1, n + 1, "pair:expflag");
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) {
+      setflag[i][j] = 0;
+      cutsq[i][j] = a[i][j] = gammaC[i][j] = gammaS[i][j] = bexp[i][j] = cut[i][j] = 0.0;
+      sexp[i][j] = 1.0;
+      expflag[i][j] = 0;
+    }
+  coeffs.assign((n + 1) * (n + 1), DPDRot::PairCoeffs());
+  kinds.assign((n + 1) * (n + 1), 0);
+}
+
+/* ----------------------------------------------------------------------
+   pair_style dpd/rot T cutoff seed [noise gaussian|uniform]
+------------------------------------------------------------------------- */
+
+void PairDPDRot::settings(int narg, char **arg)
+{
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_style dpd/rot", error);
+
+  temperature = utils::numeric(FLERR, arg[0], false, lmp);
+  cut_global = utils::numeric(FLERR, arg[1], false, lmp);
+  seed = utils::inumeric(FLERR, arg[2], false, lmp);
+  if (temperature < 0.0)
+    error->all(FLERR, "Pair style dpd/rot temperature {} must be >= 0", arg[0]);
+  if (cut_global <= 0.0) error->all(FLERR, "Pair style dpd/rot cutoff {} must be > 0", arg[1]);
+  if (seed <= 0) error->all(FLERR, "Pair style dpd/rot seed {} must be a positive integer", arg[2]);
+
+  noise_kind = DPDRot::NOISE_GAUSSIAN;
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "noise") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style dpd/rot noise", error);
+      if (strcmp(arg[iarg + 1], "gaussian") == 0) noise_kind = DPDRot::NOISE_GAUSSIAN;
+      else if (strcmp(arg[iarg + 1], "uniform") == 0) noise_kind = DPDRot::NOISE_UNIFORM;
+      else
+        error->all(FLERR, "Unknown pair_style dpd/rot noise kind {}: use gaussian or uniform",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Unknown pair_style dpd/rot keyword: {}", arg[iarg]);
+    }
+  }
+  noise = DPDRot::PairNoise(static_cast<uint32_t>(seed), DPDRot::STREAM_PAIR_FORCE);
+
+  // reset cutoffs that were explicitly set
+  if (allocated)
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++)
+        if (setflag[i][j]) cut[i][j] = cut_global;
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J a gammaC gammaS s [cutoff] [exp b]
+------------------------------------------------------------------------- */
+
+void PairDPDRot::coeff(int narg, char **arg)
+{
+  if (narg < 6) utils::missing_cmd_args(FLERR, "pair_coeff (dpd/rot)", error);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const double a_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double gammaC_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double gammaS_one = utils::numeric(FLERR, arg[4], false, lmp);
+  const double s_one = utils::numeric(FLERR, arg[5], false, lmp);
+  if (gammaC_one < 0.0) error->all(FLERR, "Pair dpd/rot gammaC {} must be >= 0", arg[3]);
+  if (gammaS_one < 0.0) error->all(FLERR, "Pair dpd/rot gammaS {} must be >= 0", arg[4]);
+  if (s_one <= 0.0) error->all(FLERR, "Pair dpd/rot envelope exponent s {} must be > 0", arg[5]);
+
+  double cut_one = cut_global;
+  double b_one = 0.0;
+  int exp_one = 0;
+  int iarg = 6;
+  if (iarg < narg && strcmp(arg[iarg], "exp") != 0) {
+    cut_one = utils::numeric(FLERR, arg[iarg], false, lmp);
+    if (cut_one <= 0.0) error->all(FLERR, "Pair dpd/rot cutoff {} must be > 0", arg[iarg]);
+    iarg++;
+  }
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "exp") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff (dpd/rot) exp", error);
+      b_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (b_one <= 0.0) error->all(FLERR, "Pair dpd/rot exp b {} must be > 0", arg[iarg + 1]);
+      exp_one = 1;
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Unknown pair_coeff (dpd/rot) keyword: {}", arg[iarg]);
+    }
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      a[i][j] = a_one;
+      gammaC[i][j] = gammaC_one;
+      gammaS[i][j] = gammaS_one;
+      sexp[i][j] = s_one;
+      cut[i][j] = cut_one;
+      bexp[i][j] = b_one;
+      expflag[i][j] = exp_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients (dpd/rot)");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDPDRot::init_style()
+{
+  if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Pair style dpd/rot requires per-atom radius, omega and torque "
+               "(atom_style sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair style dpd/rot requires ghost atoms store velocity: "
+                      "use comm_modify vel yes");
+  for (int k = 1; k < 4; k++)
+    if (force->special_lj[k] != 0.0 && force->special_lj[k] != 1.0)
+      error->all(FLERR, "Pair style dpd/rot supports special_bonds lj factors of 0 or 1 only, "
+                        "got {}", force->special_lj[k]);
+  neighbor->add_request(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDPDRot::coeffs_to_kernel(int i, int j)
+{
+  const int ntp1 = atom->ntypes + 1;
+  DPDRot::PairCoeffs c;
+  c.a = a[i][j];
+  c.b = expflag[i][j] ? bexp[i][j] : 0.0;
+  c.gammaC = gammaC[i][j];
+  c.gammaS = gammaS[i][j];
+  c.s = sexp[i][j];
+  c.rc = cut[i][j];
+  c.finalize(force->boltz * temperature);
+
+  int cons = DPDRot::CONS_NONE;
+  if (expflag[i][j]) cons = DPDRot::CONS_EXP;
+  else if (a[i][j] != 0.0) cons = DPDRot::CONS_LINEAR;
+  const bool shear = gammaS[i][j] > 0.0;
+  const int kind = DPDRot::kernel_kind(cons, DPDRot::envelope_kind(c.s), shear);
+  coeffs[i * ntp1 + j] = coeffs[j * ntp1 + i] = c;
+  kinds[i * ntp1 + j] = kinds[j * ntp1 + i] = kind;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairDPDRot::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR,
+               "Pair dpd/rot coefficients for types {} {} are not set "
+               "(DPD coefficients do not mix)", i, j);
+
+  a[j][i] = a[i][j];
+  gammaC[j][i] = gammaC[i][j];
+  gammaS[j][i] = gammaS[i][j];
+  sexp[j][i] = sexp[i][j];
+  bexp[j][i] = bexp[i][j];
+  cut[j][i] = cut[i][j];
+  expflag[j][i] = expflag[i][j];
+  coeffs_to_kernel(i, j);
+  return cut[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool PairDPDRot::pair_has_shear(int itype, int jtype) const
+{
+  return DPDRot::kind_has_shear(kinds[itype * (atom->ntypes + 1) + jtype]);
+}
+
+bool PairDPDRot::any_shear() const
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (pair_has_shear(i, j)) return true;
+  return false;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDPDRot::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        fwrite(&a[i][j], sizeof(double), 1, fp);
+        fwrite(&gammaC[i][j], sizeof(double), 1, fp);
+        fwrite(&gammaS[i][j], sizeof(double), 1, fp);
+        fwrite(&sexp[i][j], sizeof(double), 1, fp);
+        fwrite(&cut[i][j], sizeof(double), 1, fp);
+        fwrite(&bexp[i][j], sizeof(double), 1, fp);
+        fwrite(&expflag[i][j], sizeof(int), 1, fp);
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDPDRot::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) {
+          utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &gammaC[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &gammaS[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &sexp[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &cut[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &bexp[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &expflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        }
+        MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&gammaC[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&gammaS[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&sexp[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&cut[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&bexp[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&expflag[i][j], 1, MPI_INT, 0, world);
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDPDRot::write_restart_settings(FILE *fp)
+{
+  fwrite(&temperature, sizeof(double), 1, fp);
+  fwrite(&cut_global, sizeof(double), 1, fp);
+  fwrite(&seed, sizeof(int), 1, fp);
+  fwrite(&noise_kind, sizeof(int), 1, fp);
+  fwrite(&mix_flag, sizeof(int), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDPDRot::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &temperature, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &cut_global, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &seed, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &noise_kind, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&temperature, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&cut_global, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&seed, 1, MPI_INT, 0, world);
+  MPI_Bcast(&noise_kind, 1, MPI_INT, 0, world);
+  MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
+  // the counter-based stream needs no state beyond the seed
+  noise = DPDRot::PairNoise(static_cast<uint32_t>(seed), DPDRot::STREAM_PAIR_FORCE);
+}
+
+/* ---------------------------------------------------------------------- */
+
+static void print_coeff_tail(FILE *fp, double b, int expflag)
+{
+  if (expflag) fprintf(fp, " exp %.15g", b);
+  fputc('\n', fp);
+}
+
+void PairDPDRot::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fprintf(fp, "%d %.15g %.15g %.15g %.15g %.15g", i, a[i][i], gammaC[i][i], gammaS[i][i],
+            sexp[i][i], cut[i][i]);
+    print_coeff_tail(fp, bexp[i][i], expflag[i][i]);
+  }
+}
+
+void PairDPDRot::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fprintf(fp, "%d %d %.15g %.15g %.15g %.15g %.15g", i, j, a[i][j], gammaC[i][j],
+              gammaS[i][j], sexp[i][j], cut[i][j]);
+      print_coeff_tail(fp, bexp[i][j], expflag[i][j]);
+    }
+}
+
+/* ----------------------------------------------------------------------
+   conservative part only (dissipative and random forces need velocities)
+------------------------------------------------------------------------- */
+
+double PairDPDRot::single(int, int, int itype, int jtype, double rsq, double,
+                          double factor_dpd, double &fforce)
+{
+  const double r = sqrt(rsq);
+  fforce = 0.0;
+  if (r < 1.0e-10 || rsq >= cutsq[itype][jtype]) return 0.0;
+  const DPDRot::PairCoeffs &c = coeffs[itype * (atom->ntypes + 1) + jtype];
+  const double wd = 1.0 - r * c.rcinv;
+  double energy = 0.0;
+  double fmag = 0.0;
+  if (expflag[itype][jtype])
+    fmag = DPDRot::conservative<DPDRot::CONS_EXP, true>(c, r, wd, energy);
+  else
+    fmag = DPDRot::conservative<DPDRot::CONS_LINEAR, true>(c, r, wd, energy);
+  fforce = factor_dpd * fmag / r;
+  return factor_dpd * energy;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairDPDRot::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "a") == 0) return (void *) a;
+  if (strcmp(str, "gammaC") == 0) return (void *) gammaC;
+  if (strcmp(str, "gammaS") == 0) return (void *) gammaS;
+  if (strcmp(str, "cut") == 0) return (void *) cut;
+  dim = 0;
+  if (strcmp(str, "temperature") == 0) return (void *) &temperature;
+  return nullptr;
+}

@@ -1,0 +1,77 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DPD-ROT: pair style dpd/rot, rotational DPD with noncentral shear
+   dissipation (Pan, Caswell & Karniadakis, Langmuir 26 (2010) 133).
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(dpd/rot,PairDPDRot);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_DPD_ROT_H
+#define LMP_PAIR_DPD_ROT_H
+
+#include "pair.h"
+
+#include "dpd_rot_kernel.h"
+#include "dpd_rot_noise.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairDPDRot : public Pair {
+ public:
+  PairDPDRot(class LAMMPS *);
+  ~PairDPDRot() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
+
+  // Pair loop over ilist[iifrom..iito), shared by the serial and OpenMP styles:
+  // forces and torques go to f/torque, tally(i, j, evdwl, fx, fy, fz, dx, dy, dz)
+  // books energy and virial.
+  template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int NOISE, class Tally>
+  void eval_range(int iifrom, int iito, double **f, double **torque, Tally &&tally);
+  // picks the eval_range specialisation from evflag, eflag_either, newton and noise
+  template <class Tally>
+  void eval_dispatch(int iifrom, int iito, double **f, double **torque, Tally &&tally);
+
+  // true if any type pair carries shear friction (torques possible)
+  bool any_shear() const;
+  bool pair_has_shear(int itype, int jtype) const;
+
+ protected:
+  double temperature, cut_global;
+  int seed;
+  int noise_kind;
+  DPDRot::PairNoise noise;
+
+  // user coefficients per type pair (for restart, data files, fix adapt)
+  double **a, **gammaC, **gammaS, **sexp, **bexp, **cut;
+  int **expflag;
+
+  // precomputed per type pair, flat (ntypes+1)^2
+  std::vector<DPDRot::PairCoeffs> coeffs;
+  std::vector<int> kinds;
+
+  void allocate();
+  void coeffs_to_kernel(int i, int j);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,149 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DPD-ROT: the dpd/rot pair loop, shared by dpd/rot and dpd/rot/omp.
+   Templated on EVFLAG/EFLAG/NEWTON_PAIR (as LAMMPS's OPT package) and on the
+   noise kind; the per-pair physics is dispatched by type pair to inlined
+   specialisations of DPDRot::evaluate_pair.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_DPD_ROT_IMPL_H
+#define LMP_PAIR_DPD_ROT_IMPL_H
+
+#include "pair_dpd_rot.h"
+
+#include "atom.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "update.h"
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+
+template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int NOISE, class Tally>
+void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, Tally &&tally)
+{
+  // particles closer than this have no direction: DPD lets them pass through
+  constexpr double RSQ_MIN = 1.0e-20;
+
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  const double *const *const omega = atom->omega;
+  const double *const radius = atom->radius;
+  const int *const type = atom->type;
+  const tagint *const tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int ntp1 = atom->ntypes + 1;
+  const double *const special_lj = force->special_lj;
+  const uint64_t step = static_cast<uint64_t>(update->ntimestep);
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+  const double *const cutsq_flat = cutsq[0];
+
+  DPDRot::PairState ps;
+  DPDRot::PairResult res;
+  ps.noise_scale = 1.0 / std::sqrt(update->dt);
+
+  for (int ii = iifrom; ii < iito; ++ii) {
+    const int i = ilist[ii];
+    const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
+    const int itype = type[i];
+    const double radi = radius[i];
+    const tagint tagi = tag[i];
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const int *const kind_row = &kinds[itype * ntp1];
+    const DPDRot::PairCoeffs *const coeff_row = &coeffs[itype * ntp1];
+    const double *const cutsq_row = &cutsq_flat[itype * ntp1];
+    double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0, ti0 = 0.0, ti1 = 0.0, ti2 = 0.0;
+
+    for (int jj = 0; jj < jnum; ++jj) {
+      int j = jlist[jj];
+      // special_bonds factors are 0 or 1 (checked in init_style): 0 excludes the pair
+      if (sbmask(j) && special_lj[sbmask(j)] == 0.0) continue;
+      j &= NEIGHMASK;
+
+      ps.del[0] = xi0 - x[j][0];
+      ps.del[1] = xi1 - x[j][1];
+      ps.del[2] = xi2 - x[j][2];
+      ps.rsq = ps.del[0] * ps.del[0] + ps.del[1] * ps.del[1] + ps.del[2] * ps.del[2];
+      const int jtype = type[j];
+      if (ps.rsq >= cutsq_row[jtype] || ps.rsq < RSQ_MIN) continue;
+
+      const int kind = kind_row[jtype];
+      const bool shear = DPDRot::kind_has_shear(kind);
+      ps.dv[0] = v[i][0] - v[j][0];
+      ps.dv[1] = v[i][1] - v[j][1];
+      ps.dv[2] = v[i][2] - v[j][2];
+      if (shear) {
+        ps.wi[0] = omega[i][0];
+        ps.wi[1] = omega[i][1];
+        ps.wi[2] = omega[i][2];
+        ps.wj[0] = omega[j][0];
+        ps.wj[1] = omega[j][1];
+        ps.wj[2] = omega[j][2];
+        ps.lam_ij = DPDRot::lambda_weight(radi, radius[j]);
+        ps.lam_ji = 1.0 - ps.lam_ij;
+        noise.draw<NOISE, true>(step, tagi, tag[j], ps.xi_par, ps.xi);
+      } else {
+        noise.draw<NOISE, false>(step, tagi, tag[j], ps.xi_par, ps.xi);
+      }
+      DPDRot::evaluate_pair_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
+
+      fi0 += res.f[0];
+      fi1 += res.f[1];
+      fi2 += res.f[2];
+      if (shear) {
+        ti0 += res.ti[0];
+        ti1 += res.ti[1];
+        ti2 += res.ti[2];
+      }
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= res.f[0];
+        f[j][1] -= res.f[1];
+        f[j][2] -= res.f[2];
+        if (shear) {
+          torque[j][0] += res.tj[0];
+          torque[j][1] += res.tj[1];
+          torque[j][2] += res.tj[2];
+        }
+      }
+      if (EVFLAG)
+        tally(i, j, EFLAG ? res.energy : 0.0, res.f[0], res.f[1], res.f[2], ps.del[0],
+              ps.del[1], ps.del[2]);
+    }
+    f[i][0] += fi0;
+    f[i][1] += fi1;
+    f[i][2] += fi2;
+    torque[i][0] += ti0;
+    torque[i][1] += ti1;
+    torque[i][2] += ti2;
+  }
+}
+
+template <class Tally>
+void PairDPDRot::eval_dispatch(int iifrom, int iito, double **f, double **torque, Tally &&tally)
+{
+  const bool gauss = noise_kind == DPDRot::NOISE_GAUSSIAN;
+  const bool newton = force->newton_pair != 0;
+#define DPDROT_EVAL(EV, E, NP)                                                          \
+  (gauss ? eval_range<EV, E, NP, DPDRot::NOISE_GAUSSIAN>(iifrom, iito, f, torque, tally) \
+         : eval_range<EV, E, NP, DPDRot::NOISE_UNIFORM>(iifrom, iito, f, torque, tally))
+  if (evflag) {
+    if (eflag_either) {
+      if (newton) DPDROT_EVAL(1, 1, 1);
+      else DPDROT_EVAL(1, 1, 0);
+    } else {
+      if (newton) DPDROT_EVAL(1, 0, 1);
+      else DPDROT_EVAL(1, 0, 0);
+    }
+  } else {
+    if (newton) DPDROT_EVAL(0, 0, 1);
+    else DPDROT_EVAL(0, 0, 0);
+  }
+#undef DPDROT_EVAL
+}
+
+}    // namespace LAMMPS_NS
+
+#endif

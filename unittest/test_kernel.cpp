@@ -1,0 +1,334 @@
+// Unit tests of the per-pair evaluator (dpd_rot_kernel.h) and the pair noise
+// (dpd_rot_noise.h) against an independent Eigen transcription of the paper's
+// matrix equations (Pan, Caswell & Karniadakis 2010, eqs 1-11).
+
+#include "dpd_rot_kernel.h"
+#include "dpd_rot_noise.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using namespace DPDRot;
+
+namespace {
+
+struct Case {
+  PairCoeffs c;
+  Vector3d del, dv, wi, wj;
+  double ri, rj;
+  Matrix3d dW;    // Wiener increments over dt
+  double dt;
+};
+
+// The paper's equations in matrix form, written independently of the kernel.
+struct Reference {
+  Vector3d f, ti, tj;
+};
+
+Reference paper_matrix_form(const Case &k, int cons)
+{
+  const double r = k.del.norm();
+  const Vector3d e = k.del / r;
+  const double w = 1.0 - r / k.c.rc;
+  const double env = std::pow(w, k.c.s);
+  const double A = k.c.gammaS * env * env;
+  const double B = (k.c.gammaC - k.c.gammaS) * env * env;
+  const Matrix3d T = A * Matrix3d::Identity() + B * e * e.transpose();    // eq 6
+  const double lij = (k.ri + k.rj) > 0 ? k.ri / (k.ri + k.rj) : 0.5;     // eq 2
+  const double lji = 1.0 - lij;
+  double fc = 0.0;
+  if (cons == CONS_LINEAR) fc = k.c.a * (1.0 - r / k.c.rc);    // eq 5
+  if (cons == CONS_EXP)                                       // eq 12
+    fc = k.c.a / (1.0 - std::exp(-k.c.b)) * (std::exp(-k.c.b * r / k.c.rc) - std::exp(-k.c.b));
+  const Vector3d FC = fc * e;
+  const Vector3d FT = -T * k.dv;                                    // eq 4b
+  const Vector3d FR = -T * k.del.cross(lij * k.wi + lji * k.wj);    // eq 4c
+  const double sC = std::sqrt(2.0 * k.c.gammaC);                    // kT = 1
+  const double sS = std::sqrt(2.0 * k.c.gammaS);
+  const Matrix3d dWA = 0.5 * (k.dW - k.dW.transpose());
+  const Vector3d Frand =
+      env * (sC / std::sqrt(3.0) * k.dW.trace() * Matrix3d::Identity() + std::sqrt(2.0) * sS * dWA) *
+      e / k.dt;    // eq 11
+  Reference out;
+  out.f = FC + FT + FR + Frand;
+  out.ti = -lij * k.del.cross(out.f);    // eq 1
+  out.tj = -lji * k.del.cross(out.f);
+  return out;
+}
+
+Case random_case(std::mt19937_64 &gen, double s, bool shear)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.1, 2.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  Case k;
+  k.c.a = 25.0 * pos(gen);
+  k.c.b = 3.0 * pos(gen);
+  k.c.gammaC = 4.5 * pos(gen);
+  k.c.gammaS = shear ? 18.0 * pos(gen) : 0.0;
+  k.c.s = s;
+  k.c.rc = 1.0 + pos(gen);
+  k.c.finalize(1.0);
+  do {
+    k.del = Vector3d(u(gen), u(gen), u(gen)) * k.c.rc;
+  } while (k.del.norm() >= k.c.rc || k.del.norm() < 1e-3);
+  k.dv = Vector3d(g(gen), g(gen), g(gen));
+  k.wi = Vector3d(g(gen), g(gen), g(gen)) * 3.0;
+  k.wj = Vector3d(g(gen), g(gen), g(gen)) * 3.0;
+  k.ri = pos(gen);
+  k.rj = pos(gen);
+  k.dt = 0.001 * pos(gen);
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) k.dW(a, b) = g(gen) * std::sqrt(k.dt);
+  return k;
+}
+
+// The kernel's noise inputs implied by a Wiener matrix: xi_par = tr(dW)/sqrt(3 dt),
+// xi = sqrt(2) dW^A e / sqrt(dt) (already normal to e).
+PairState kernel_state(const Case &k)
+{
+  PairState p;
+  const double r = k.del.norm();
+  const Vector3d e = k.del / r;
+  const Matrix3d dWA = 0.5 * (k.dW - k.dW.transpose());
+  const Vector3d xi = std::sqrt(2.0) * dWA * e / std::sqrt(k.dt);
+  for (int d = 0; d < 3; d++) {
+    p.del[d] = k.del[d];
+    p.dv[d] = k.dv[d];
+    p.wi[d] = k.wi[d];
+    p.wj[d] = k.wj[d];
+    p.xi[d] = xi[d];
+  }
+  p.rsq = r * r;
+  p.lam_ij = lambda_weight(k.ri, k.rj);
+  p.lam_ji = 1.0 - p.lam_ij;
+  p.xi_par = k.dW.trace() / std::sqrt(3.0 * k.dt);
+  p.noise_scale = 1.0 / std::sqrt(k.dt);
+  return p;
+}
+
+double rel_err(const Vector3d &a, const Vector3d &b)
+{
+  return (a - b).norm() / std::max(1.0, b.norm());
+}
+
+Vector3d vec(const double *v) { return Vector3d(v[0], v[1], v[2]); }
+
+}    // namespace
+
+// 1. Kernel == paper's matrix form for every specialisation, on random inputs.
+TEST(Kernel, MatchesPaperMatrixForm)
+{
+  std::mt19937_64 gen(12345);
+  const double envs[] = {1.0, 0.5, 0.25, 0.37};
+  for (int cons = 0; cons < CONS_COUNT; cons++)
+    for (double s : envs)
+      for (int shear = 0; shear < 2; shear++)
+        for (int trial = 0; trial < 200; trial++) {
+          Case k = random_case(gen, s, shear != 0);
+          if (cons != CONS_EXP) {
+            k.c.b = 0.0;
+            k.c.finalize(1.0);
+          }
+          const PairState p = kernel_state(k);
+          PairResult res;
+          const int kind = kernel_kind(cons, envelope_kind(s), shear != 0);
+          evaluate_pair_kind<true>(kind, k.c, p, res);
+          const Reference ref = paper_matrix_form(k, cons);
+          ASSERT_LT(rel_err(vec(res.f), ref.f), 1e-12) << "cons " << cons << " s " << s;
+          if (shear) {
+            ASSERT_LT(rel_err(vec(res.ti), ref.ti), 1e-12);
+            ASSERT_LT(rel_err(vec(res.tj), ref.tj), 1e-12);
+          } else {
+            // standard DPD: central force only, no torque
+            ASSERT_LT(ref.f.cross(k.del).norm(), 1e-10 * std::max(1.0, ref.f.norm()));
+            ASSERT_LT(ref.ti.norm(), 1e-10 * std::max(1.0, ref.f.norm()));
+          }
+        }
+}
+
+// The kernel's unit-variance noise reproduces the covariance of the paper's Wiener
+// form: <F~ F~^T> dt = f^2 [sigmaC^2 ee + sigmaS^2 (1 - ee)]. Monte Carlo with a
+// tolerance of 5 standard errors.
+TEST(Kernel, WienerFormCovariance)
+{
+  std::mt19937_64 gen(777);
+  Case k = random_case(gen, 0.25, true);
+  k.dv.setZero();
+  k.wi.setZero();
+  k.wj.setZero();
+  k.c.a = 0.0;
+  k.c.finalize(1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const int n = 200000;
+  Matrix3d cov = Matrix3d::Zero();
+  for (int t = 0; t < n; t++) {
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) k.dW(a, b) = g(gen) * std::sqrt(k.dt);
+    const Vector3d F = paper_matrix_form(k, CONS_NONE).f;
+    cov += F * F.transpose() * k.dt;
+  }
+  cov /= n;
+  const double r = k.del.norm();
+  const Vector3d e = k.del / r;
+  const double env = std::pow(1.0 - r / k.c.rc, k.c.s);
+  const Matrix3d P = e * e.transpose();
+  const Matrix3d expect = env * env *
+      (2.0 * k.c.gammaC * P + 2.0 * k.c.gammaS * (Matrix3d::Identity() - P));
+  // each entry's standard error is at most sqrt(2/n) times the largest variance
+  const double tol = 5.0 * std::sqrt(2.0 / n) * expect.diagonal().maxCoeff();
+  EXPECT_LT((cov - expect).cwiseAbs().maxCoeff(), tol);
+}
+
+// 2. Pair antisymmetry with the real noise: F_ji = -F_ij; torque identity
+// T_i + T_j = -r_ij x F_ij; the lambda-weighted split of that moment.
+TEST(Kernel, PairAntisymmetryAndTorqueIdentity)
+{
+  std::mt19937_64 gen(99);
+  PairNoise noise(4242);
+  for (int trial = 0; trial < 1000; trial++) {
+    Case k = random_case(gen, 0.25, true);
+    const int kind = kernel_kind(trial % 3, ENV_QUARTER, true);
+    const uint64_t ti = 1 + trial, tj = 5000 - trial;
+    PairState pij = kernel_state(k), pji = kernel_state(k);
+    for (int d = 0; d < 3; d++) {
+      pji.del[d] = -k.del[d];
+      pji.dv[d] = -k.dv[d];
+      pji.wi[d] = k.wj[d];
+      pji.wj[d] = k.wi[d];
+    }
+    pji.lam_ij = pij.lam_ji;
+    pji.lam_ji = pij.lam_ij;
+    noise.draw<NOISE_GAUSSIAN, true>(17, ti, tj, pij.xi_par, pij.xi);
+    noise.draw<NOISE_GAUSSIAN, true>(17, tj, ti, pji.xi_par, pji.xi);
+    PairResult a, b;
+    evaluate_pair_kind<false>(kind, k.c, pij, a);
+    evaluate_pair_kind<false>(kind, k.c, pji, b);
+    EXPECT_LT(rel_err(vec(b.f), -vec(a.f)), 1e-13);
+    // torques on the same particle agree whichever side computes the pair
+    EXPECT_LT(rel_err(vec(b.tj), vec(a.ti)), 1e-13);
+    EXPECT_LT(rel_err(vec(b.ti), vec(a.tj)), 1e-13);
+    const Vector3d moment = -k.del.cross(vec(a.f));
+    EXPECT_LT(rel_err(vec(a.ti) + vec(a.tj), moment), 1e-13);
+    EXPECT_NEAR((vec(a.ti) - pij.lam_ij * moment).norm(), 0.0, 1e-12 * (1.0 + moment.norm()));
+  }
+}
+
+// Angular momentum of the pair: d/dt (r_i x p_i + r_j x p_j + S_i + S_j) = 0, i.e.
+// x_i x F + x_j x (-F) + T_i + T_j = 0 for any origin.
+TEST(Kernel, PairConservesAngularMomentum)
+{
+  std::mt19937_64 gen(5);
+  for (int trial = 0; trial < 200; trial++) {
+    Case k = random_case(gen, 1.0, true);
+    const Vector3d xj(0.3, -1.2, 2.5), xi = xj + k.del;
+    PairResult a;
+    evaluate_pair_kind<false>(kernel_kind(CONS_EXP, ENV_ONE, true), k.c, kernel_state(k), a);
+    const Vector3d L = xi.cross(vec(a.f)) - xj.cross(vec(a.f)) + vec(a.ti) + vec(a.tj);
+    EXPECT_LT(L.norm(), 1e-12 * (1.0 + vec(a.f).norm()));
+  }
+}
+
+// The specialised envelopes equal the generic pow() path.
+TEST(Kernel, EnvelopeSpecialisationsMatchPow)
+{
+  for (double wd = 1e-6; wd <= 1.0; wd *= 1.7) {
+    double f, f2, g, g2;
+    envelope<ENV_ONE>(wd, 1.0, f, f2);
+    envelope<ENV_GENERAL>(wd, 1.0, g, g2);
+    EXPECT_NEAR(f, g, 1e-15);
+    EXPECT_NEAR(f2, g2, 1e-15);
+    envelope<ENV_HALF>(wd, 0.5, f, f2);
+    envelope<ENV_GENERAL>(wd, 0.5, g, g2);
+    EXPECT_NEAR(f, g, 1e-14);
+    EXPECT_NEAR(f2, g2, 1e-14);
+    envelope<ENV_QUARTER>(wd, 0.25, f, f2);
+    envelope<ENV_GENERAL>(wd, 0.25, g, g2);
+    EXPECT_NEAR(f, g, 1e-14);
+    EXPECT_NEAR(f2, g2, 1e-14);
+  }
+}
+
+// Conservative laws: F = -dE/dr (central differences), F(rc) = E(rc) = 0, F(0) = a.
+TEST(Kernel, ConservativeForceIsMinusEnergyGradient)
+{
+  PairCoeffs c;
+  c.a = 25.0;
+  c.b = 4.0;
+  c.rc = 1.6;
+  c.finalize(1.0);
+  double e0, e1, e2;
+  const double h = 1e-6;
+  for (double r = 0.01; r < c.rc - 2 * h; r += 0.01) {
+    for (int cons : {int(CONS_LINEAR), int(CONS_EXP)}) {
+      auto F = [&](double rr, double &e) {
+        return cons == CONS_LINEAR ? conservative<CONS_LINEAR, true>(c, rr, 1 - rr / c.rc, e)
+                                   : conservative<CONS_EXP, true>(c, rr, 1 - rr / c.rc, e);
+      };
+      const double f = F(r, e0);
+      F(r + h, e1);
+      F(r - h, e2);
+      EXPECT_NEAR(f, -(e1 - e2) / (2 * h), 1e-6 * c.a);
+    }
+  }
+  const double f_exp_rc = conservative<CONS_EXP, true>(c, c.rc, 0.0, e0);
+  EXPECT_NEAR(f_exp_rc, 0.0, 1e-13);
+  EXPECT_NEAR(e0, 0.0, 1e-13);
+  const double f_exp_0 = conservative<CONS_EXP, true>(c, 0.0, 1.0, e0);
+  const double f_lin_0 = conservative<CONS_LINEAR, true>(c, 0.0, 1.0, e0);
+  EXPECT_NEAR(f_exp_0, c.a, 1e-12);
+  EXPECT_NEAR(f_lin_0, c.a, 1e-12);
+}
+
+// Noise: unit variance, zero mean, xi_par symmetric and xi antisymmetric in (i,j),
+// independent of each other, and different pairs/steps give different numbers.
+TEST(Noise, MomentsAndSymmetry)
+{
+  for (int kind : {int(NOISE_GAUSSIAN), int(NOISE_UNIFORM)}) {
+    PairNoise noise(31337);
+    const int n = 400000;
+    double m[4] = {0, 0, 0, 0}, v[4] = {0, 0, 0, 0}, c01 = 0, m4 = 0;
+    for (int t = 0; t < n; t++) {
+      double xp, xi[3], yp, yi[3];
+      const uint64_t a = 1 + t % 1000, b = 2000 + t / 1000;
+      if (kind == NOISE_GAUSSIAN) {
+        noise.draw<NOISE_GAUSSIAN, true>(t % 7, a, b, xp, xi);
+        noise.draw<NOISE_GAUSSIAN, true>(t % 7, b, a, yp, yi);
+      } else {
+        noise.draw<NOISE_UNIFORM, true>(t % 7, a, b, xp, xi);
+        noise.draw<NOISE_UNIFORM, true>(t % 7, b, a, yp, yi);
+      }
+      ASSERT_EQ(xp, yp);
+      for (int d = 0; d < 3; d++) ASSERT_EQ(xi[d], -yi[d]);
+      const double s[4] = {xp, xi[0], xi[1], xi[2]};
+      for (int d = 0; d < 4; d++) {
+        m[d] += s[d];
+        v[d] += s[d] * s[d];
+      }
+      c01 += xp * xi[0];
+      m4 += xp * xp * xp * xp;
+    }
+    const double se = 1.0 / std::sqrt(double(n));
+    for (int d = 0; d < 4; d++) {
+      EXPECT_NEAR(m[d] / n, 0.0, 5 * se);
+      EXPECT_NEAR(v[d] / n, 1.0, 5 * std::sqrt(2.0) * se * 1.5);
+    }
+    EXPECT_NEAR(c01 / n, 0.0, 5 * se);
+    // fourth moment tells the two distributions apart: 3 (Gaussian), 9/5 (uniform)
+    EXPECT_NEAR(m4 / n, kind == NOISE_GAUSSIAN ? 3.0 : 1.8, 0.05);
+  }
+  PairNoise noise(1);
+  double p1, p2, x[3];
+  noise.draw<NOISE_GAUSSIAN, false>(10, 1, 2, p1, x);
+  noise.draw<NOISE_GAUSSIAN, false>(11, 1, 2, p2, x);
+  EXPECT_NE(p1, p2);
+  noise.draw<NOISE_GAUSSIAN, false>(10, 1, 3, p2, x);
+  EXPECT_NE(p1, p2);
+  PairNoise other(2);
+  other.draw<NOISE_GAUSSIAN, false>(10, 1, 2, p2, x);
+  EXPECT_NE(p1, p2);
+}
