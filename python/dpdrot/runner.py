@@ -1,0 +1,107 @@
+"""Run LAMMPS decks with the DPD-ROT plugin and read their logs.
+
+The build directory comes from $DPDROT_BUILD, else <repo>/build. Decks are run
+through build/lmp (which sets the library path), optionally under mpirun.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+class LammpsError(RuntimeError):
+    """A LAMMPS run that failed: carries the ERROR line and the full output."""
+
+    def __init__(self, message: str, output: str, returncode: int):
+        super().__init__(message)
+        self.output = output
+        self.returncode = returncode
+
+
+@dataclass
+class Build:
+    path: Path
+
+    @classmethod
+    def find(cls) -> "Build":
+        path = Path(os.environ.get("DPDROT_BUILD", REPO / "build")).resolve()
+        if not (path / "dpdrotplugin.so").exists():
+            raise FileNotFoundError(f"no dpdrotplugin.so in {path}: run scripts/setup.sh")
+        return cls(path)
+
+    @property
+    def lmp(self) -> Path:
+        return self.path / "lmp"
+
+    @property
+    def plugin(self) -> Path:
+        return self.path / "dpdrotplugin.so"
+
+
+def mpirun_prefix(nprocs: int) -> list[str]:
+    if nprocs <= 1:
+        return []
+    return ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)]
+
+
+def run_deck(deck: str | Path, cwd: str | Path, nprocs: int = 1, variables: dict | None = None,
+             args: list[str] | None = None, timeout: float = 900, check: bool = True,
+             build: Build | None = None, name: str = "in.deck") -> subprocess.CompletedProcess:
+    """Run a deck (text or path) in cwd. Returns the CompletedProcess; its .stdout holds
+    the screen output. With check, a failing run raises LammpsError naming the ERROR."""
+    build = build or Build.find()
+    cwd = Path(cwd)
+    cwd.mkdir(parents=True, exist_ok=True)
+    if isinstance(deck, Path):
+        deck_path = deck.resolve()
+    else:
+        deck_path = cwd / name
+        deck_path.write_text(deck)
+    cmd = mpirun_prefix(nprocs) + [str(build.lmp), "-in", str(deck_path), "-log", "log.lammps"]
+    for key, value in (variables or {}).items():
+        cmd += ["-var", str(key), str(value)]
+    cmd += list(args or [])
+    env = dict(os.environ)
+    env.setdefault("OMP_NUM_THREADS", "1")
+    proc = subprocess.run(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True, timeout=timeout, env=env)
+    if check and proc.returncode != 0:
+        err = [line for line in proc.stdout.splitlines() if "ERROR" in line]
+        raise LammpsError(err[0] if err else f"LAMMPS exited with {proc.returncode}",
+                          proc.stdout, proc.returncode)
+    return proc
+
+
+def parse_thermo(text: str) -> list[dict[str, np.ndarray]]:
+    """Thermo blocks of a LAMMPS log or screen output, one dict per run."""
+    runs = []
+    lines = text.splitlines()
+    i = 0
+    while i < len(lines):
+        line = lines[i]
+        if re.match(r"^\s*Step\s", line):
+            keys = line.split()
+            rows = []
+            i += 1
+            while i < len(lines):
+                parts = lines[i].split()
+                if len(parts) != len(keys):
+                    break
+                try:
+                    rows.append([float(p) for p in parts])
+                except ValueError:
+                    break
+                i += 1
+            arr = np.array(rows, dtype=float).reshape(-1, len(keys))
+            runs.append({k: arr[:, n] for n, k in enumerate(keys)})
+        else:
+            i += 1
+    return runs

@@ -1,0 +1,254 @@
+"""pair_style dpd/rot inside LAMMPS: conservation laws, equilibrium temperatures,
+reduction to stock LAMMPS styles, decomposition independence, restarts."""
+
+import numpy as np
+import pytest
+
+from dpdrot import block_average, parse_thermo, run_deck
+from decks import dump_positions, read_last_dump, solvent_box
+
+SOLVENT = "pair_style dpd/rot 1.0 1.0 34387\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
+
+# a solvent-colloid mixture exercising every kernel: linear ss, exponential cs and cc,
+# shear friction of the paper's size between colloid and solvent
+MIXTURE_PAIRS = """pair_style dpd/rot 1.0 1.0 34387
+pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
+pair_coeff 1 2 30.0 500 1800 0.25 1.6 exp 3.0
+pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
+"""
+
+
+def mixture(plugin, L=6.0, ncol=8, boundary="p p p"):
+    # colloids first (kept apart), then solvent, then the solvent inside colloids removed
+    colloids = f"create_atoms 2 random {ncol} 777 NULL overlap 2.2 maxtry 1000"
+    deck = solvent_box(plugin, L=L, ntypes=2, boundary=boundary, extra_create=colloids,
+                       velocities=False)
+    return deck + f"""set type 2 diameter 1.96
+set type 2 mass 10.0
+velocity all create 1.0 4928 loop geom
+group sol type 1
+group col type 2
+{MIXTURE_PAIRS}delete_atoms overlap 0.9 sol col
+"""
+
+
+def test_linear_momentum_conserved(build, tmp_path):
+    deck = mixture(build.plugin) + """
+variable px atom mass*vx
+variable py atom mass*vy
+variable pz atom mass*vz
+compute p all reduce sum v_px v_py v_pz
+fix 1 all nve/sphere
+timestep 0.0002
+thermo_style custom step c_p[1] c_p[2] c_p[3]
+thermo_modify format float %.17g norm no
+thermo 100
+run 1000
+"""
+    th = parse_thermo(run_deck(deck, tmp_path).stdout)[-1]
+    p = np.stack([th["c_p[1]"], th["c_p[2]"], th["c_p[3]"]], axis=1)
+    # the momentum scale of the system: sqrt(N m kT) ~ 25
+    drift = np.abs(p - p[0]).max()
+    assert drift < 1e-10, drift
+
+
+def test_angular_momentum_conserved_in_open_cluster(build, tmp_path):
+    # non-periodic box: orbital (m r x v) plus spin (I omega, I = 0.4 m R^2) is conserved
+    deck = f"""plugin load {build.plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+boundary s s s
+region box block -4 4 -4 4 -4 4
+create_box 2 box
+region ball sphere 0 0 0 2.8
+create_atoms 2 random 3 99 ball overlap 2.0 maxtry 1000
+create_atoms 1 random 240 2024 ball
+set type 1 diameter 0.54
+set type 1 mass 1.0
+set type 2 diameter 1.96
+set type 2 mass 10.0
+group sol type 1
+group col type 2
+velocity all create 1.0 4928 loop geom rot no mom yes
+velocity all ramp vy -1.0 1.0 x -2.8 2.8 sum yes
+{MIXTURE_PAIRS}neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+delete_atoms overlap 0.9 sol col
+compute w all property/atom omegax omegay omegaz
+variable lx atom mass*(y*vz-z*vy)+0.4*mass*radius*radius*c_w[1]
+variable ly atom mass*(z*vx-x*vz)+0.4*mass*radius*radius*c_w[2]
+variable lz atom mass*(x*vy-y*vx)+0.4*mass*radius*radius*c_w[3]
+variable ox atom mass*(y*vz-z*vy)
+compute L all reduce sum v_lx v_ly v_lz v_ox
+fix 1 all nve/sphere
+timestep 0.0002
+thermo_style custom step c_L[1] c_L[2] c_L[3] c_L[4]
+thermo_modify format float %.17g norm no
+thermo 100
+run 1000
+"""
+    th = parse_thermo(run_deck(deck, tmp_path).stdout)[-1]
+    L = np.stack([th["c_L[1]"], th["c_L[2]"], th["c_L[3]"]], axis=1)
+    scale = np.linalg.norm(L[0])
+    assert scale > 1.0    # the cluster does carry angular momentum
+    rel = np.abs(L - L[0]).max() / scale
+    assert rel < 1e-10, rel
+    # and spin really is exchanged: the orbital part alone changes
+    assert np.ptp(th["c_L[4]"]) > 1e-6 * scale
+
+
+def temperatures(build, deck, tmp_path, nblocks=10):
+    th = parse_thermo(run_deck(deck, tmp_path).stdout)[-1]
+    return {k: block_average(v[1:], nblocks) for k, v in th.items() if k.startswith("c_")}
+
+
+def test_equilibrium_temperature_pure_solvent(build, tmp_path):
+    # s = 0.25, gammaC = gammaS = 4.5, dt = 0.002: translational and rotational kT = 1
+    deck = solvent_box(build.plugin, L=7.0) + SOLVENT + """
+fix 1 all nve/sphere
+compute tt all temp
+compute tr all temp/sphere dof rotate
+timestep 0.002
+thermo 100
+run 1000
+thermo_style custom step c_tt c_tr
+run 40000
+"""
+    T = temperatures(build, deck, tmp_path)
+    for key in ("c_tt", "c_tr"):
+        stat = T[key]
+        assert abs(stat.mean - 1.0) < 0.01 + 3 * stat.sem, (key, str(stat))
+        assert stat.sem < 0.004, (key, str(stat))
+
+
+def test_no_shear_friction_means_no_spin(build, tmp_path):
+    # gammaS = 0: no torque reaches the particles, spins stay exactly zero
+    deck = solvent_box(build.plugin, L=5.0) + """pair_style dpd/rot 1.0 1.0 1
+pair_coeff 1 1 25.0 4.5 0.0 1.0
+fix 1 all nve/sphere
+compute tr all temp/sphere dof rotate
+thermo_style custom step c_tr
+thermo_modify format float %.17g norm no
+timestep 0.01
+thermo 100
+run 500
+"""
+    th = parse_thermo(run_deck(deck, tmp_path).stdout)[-1]
+    assert np.all(th["c_tr"] == 0.0)
+
+
+@pytest.fixture(scope="module")
+def mixture_data(build, tmp_path_factory):
+    """One serial run writes the starting state, so every variant starts identically
+    (random insertion with overlap checks depends on the decomposition)."""
+    path = tmp_path_factory.mktemp("mixture")
+    run_deck(mixture(build.plugin) + "write_data mixture.data nocoeff\n", path)
+    return path / "mixture.data"
+
+
+def from_data(plugin, data, newton="on", skin=0.3):
+    return f"""plugin load {plugin}
+units lj
+newton {newton}
+atom_style sphere
+comm_modify vel yes
+read_data {data}
+group sol type 1
+group col type 2
+{MIXTURE_PAIRS}neighbor {skin} bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve/sphere
+timestep 0.0002
+thermo 50
+"""
+
+
+def final_state(build, deck, tmp_path, nprocs=1, args=None):
+    run_deck(deck + dump_positions("final.dump", 100) + "run 100\n", tmp_path, nprocs=nprocs,
+             args=args)
+    return read_last_dump(tmp_path / "final.dump")
+
+
+VARIANTS = {
+    "mpi2": dict(nprocs=2),
+    "omp2": dict(args=["-sf", "omp", "-pk", "omp", "2"]),
+    "newton_off": dict(newton="off"),
+    "mpi2_newton_off": dict(nprocs=2, newton="off"),
+    "mpi2_omp2": dict(nprocs=2, args=["-sf", "omp", "-pk", "omp", "2"]),
+    "skin": dict(skin=0.6),
+}
+
+
+@pytest.mark.parametrize("variant", sorted(VARIANTS))
+def test_trajectory_independent_of_decomposition(build, tmp_path, mixture_data, variant):
+    opts = dict(VARIANTS[variant])
+    nprocs = opts.pop("nprocs", 1)
+    args = opts.pop("args", None)
+    ref = final_state(build, from_data(build.plugin, mixture_data), tmp_path / "ref")
+    got = final_state(build, from_data(build.plugin, mixture_data, **opts), tmp_path / variant,
+                      nprocs=nprocs, args=args)
+    assert got.shape == ref.shape
+    assert np.array_equal(got[:, 0], ref[:, 0])
+    dx = np.abs(got[:, 1:4] - ref[:, 1:4]).max()
+    assert dx < 1e-10, dx
+    # and the particles did move (the comparison is not vacuous)
+    assert np.abs(ref[:, 4:7]).max() > 0.1
+
+
+def test_restart_continues_exactly(build, tmp_path):
+    base = mixture(build.plugin) + "fix 1 all nve/sphere\ntimestep 0.0002\nthermo 50\n"
+    # reference: one process, run 100, write restart, run 100
+    run_deck(base + "run 100\nwrite_restart state.restart\n" + dump_positions("final.dump", 100)
+             + "run 100\n", tmp_path)
+    ref = read_last_dump(tmp_path / "final.dump")
+    # continuation: a new process reads the restart and runs the second half
+    cont = f"""plugin load {build.plugin}
+read_restart {tmp_path / 'state.restart'}
+comm_modify vel yes
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve/sphere
+timestep 0.0002
+""" + dump_positions("final.dump", 100) + "run 100\n"
+    run_deck(cont, tmp_path / "cont")
+    got = read_last_dump(tmp_path / "cont" / "final.dump")
+    assert np.array_equal(got[:, 0], ref[:, 0])
+    assert np.abs(got[:, 1:] - ref[:, 1:]).max() < 1e-12
+
+
+def test_write_data_round_trip(build, tmp_path):
+    # pair coefficients written to a data file are read back and give the same energy
+    deck = mixture(build.plugin) + """thermo_style custom step pe press
+thermo_modify format float %.15g
+run 0
+write_data state.data pair ij
+"""
+    first = parse_thermo(run_deck(deck, tmp_path).stdout)[-1]
+    text = (tmp_path / "state.data").read_text()
+    assert "exp 3" in text and "PairIJ Coeffs" in text
+    again = f"""plugin load {build.plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+pair_style dpd/rot 1.0 1.0 34387
+read_data {tmp_path / 'state.data'}
+thermo_style custom step pe press
+thermo_modify format float %.15g
+run 0
+"""
+    second = parse_thermo(run_deck(again, tmp_path / "again").stdout)[-1]
+    assert first["PotEng"][0] == pytest.approx(second["PotEng"][0], rel=1e-12)
+    assert first["PotEng"][0] > 0.0
+
+
+def test_pair_write_gives_conservative_force(build, tmp_path):
+    deck = mixture(build.plugin) + "pair_write 1 2 200 r 0.01 1.6 table.txt CS\n"
+    run_deck(deck, tmp_path)
+    rows = [l.split() for l in (tmp_path / "table.txt").read_text().splitlines()]
+    data = np.array([[float(v) for v in r] for r in rows if len(r) == 4 and r[0].isdigit()])
+    r, e, f = data[:, 1], data[:, 2], data[:, 3]
+    a, b, rc = 30.0, 3.0, 1.6
+    expect = a / (1 - np.exp(-b)) * (np.exp(-b * r / rc) - np.exp(-b))
+    assert np.allclose(f, expect, rtol=1e-10, atol=1e-12)
+    assert np.allclose(-np.gradient(e, r)[2:-2], f[2:-2], rtol=1e-3, atol=1e-3 * a)
