@@ -122,6 +122,32 @@ run 40000
         assert stat.sem < 0.004, (key, str(stat))
 
 
+def test_equilibrium_temperature_colloid_mixture(build, tmp_path):
+    # the paper's frictions (gammaC_cs = 500, gammaS_cs = 1800) need dt = 1e-4 for 1%;
+    # subgroup temperatures count 3 dof per particle (momentum is conserved only in total)
+    deck = mixture(build.plugin, L=7.0, ncol=26) + """
+fix 1 all nve/sphere
+compute ts sol temp
+compute_modify ts extra/dof 0
+compute rs sol temp/sphere dof rotate
+compute tc col temp
+compute_modify tc extra/dof 0
+compute rc col temp/sphere dof rotate
+timestep 0.0001
+thermo 1000
+run 5000
+thermo_style custom step c_ts c_rs c_tc c_rc
+thermo 100
+run 250000
+"""
+    T = temperatures(build, deck, tmp_path)
+    report = {k: str(v) for k, v in T.items()}
+    print(report)
+    for key, stat in T.items():
+        assert abs(stat.mean - 1.0) < 0.01 + 3 * stat.sem, report
+        assert stat.sem < 0.006, report
+
+
 def test_no_shear_friction_means_no_spin(build, tmp_path):
     # gammaS = 0: no torque reaches the particles, spins stay exactly zero
     deck = solvent_box(build.plugin, L=5.0) + """pair_style dpd/rot 1.0 1.0 1

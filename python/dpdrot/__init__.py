@@ -1,4 +1,5 @@
 """DPD-ROT analysis and run helpers (numpy/scipy/matplotlib from Debian)."""
 
-from .runner import Build, LammpsError, run_deck, parse_thermo  # noqa: F401
-from .stats import block_average, BlockStats  # noqa: F401
+from .runner import Build, LammpsError, parse_thermo, read_dump_frames, run_deck  # noqa: F401
+from .stats import (BlockStats, block_average, diffusion_coefficient,  # noqa: F401
+                    msd_multi_origin)

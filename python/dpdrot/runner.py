@@ -105,3 +105,22 @@ def parse_thermo(text: str) -> list[dict[str, np.ndarray]]:
         else:
             i += 1
     return runs
+
+
+def read_dump_frames(path, columns):
+    """All frames of an id-sorted 'custom' dump as an array (frames, atoms, len(columns))."""
+    frames = []
+    with open(path) as fh:
+        lines = fh.read().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: NUMBER OF ATOMS"):
+            n = int(lines[i + 1])
+        if lines[i].startswith("ITEM: ATOMS"):
+            names = lines[i].split()[2:]
+            idx = [names.index(c) for c in columns]
+            block = np.array([lines[i + 1 + k].split() for k in range(n)], dtype=float)
+            frames.append(block[:, idx])
+            i += n
+        i += 1
+    return np.array(frames)

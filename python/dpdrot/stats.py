@@ -26,3 +26,30 @@ def block_average(series, nblocks: int = 20) -> BlockStats:
     n = x.size // nblocks
     blocks = x[: n * nblocks].reshape(nblocks, n).mean(axis=1)
     return BlockStats(float(blocks.mean()), float(blocks.std(ddof=1) / np.sqrt(nblocks)), nblocks)
+
+
+def msd_multi_origin(positions, max_lag: int):
+    """Mean-squared displacement over all time origins.
+
+    positions: (frames, particles, 3) unwrapped coordinates at equal intervals.
+    Returns (lags 0..max_lag, msd per particle averaged over origins), the
+    latter of shape (max_lag + 1, particles)."""
+    x = np.asarray(positions, dtype=float)
+    nframes = x.shape[0]
+    if max_lag >= nframes:
+        raise ValueError("max_lag must be smaller than the number of frames")
+    out = np.zeros((max_lag + 1, x.shape[1]))
+    for lag in range(1, max_lag + 1):
+        d = x[lag:] - x[:-lag]
+        out[lag] = (d * d).sum(axis=2).mean(axis=0)
+    return np.arange(max_lag + 1), out
+
+
+def diffusion_coefficient(times, msd, fit_from: float, dim: int = 3) -> float:
+    """D from the slope of msd(t) = 2 dim D t + c, fitted for t >= fit_from."""
+    t = np.asarray(times, dtype=float)
+    y = np.asarray(msd, dtype=float)
+    keep = t >= fit_from
+    if keep.sum() < 2:
+        raise ValueError("fewer than two points in the fit window")
+    return float(np.polyfit(t[keep], y[keep], 1)[0] / (2 * dim))

@@ -1,0 +1,101 @@
+"""dpd/rot reduces to independent codes: stock LAMMPS pair styles.
+
+- gammaS = 0, s = 1:            pair_style dpd     (same a, gamma)
+- spins held at zero (fix nve): pair_style dpd/ext (gamma_par = gammaC, gamma_perp = gammaS,
+                                s_par = s_perp = s)
+
+Trajectories differ (different random streams), so the comparison is statistical:
+solvent self-diffusion D from the MSD (standard error from 8 independent particle
+groups) and viscosity from Lees-Edwards shear, eta = -<P_xy>/rate (standard error
+from block averages). Both codes report the same stress component, so the
+comparison is like for like. Agreement within 3.5 combined standard errors."""
+
+import numpy as np
+import pytest
+
+from dpdrot import (block_average, diffusion_coefficient, msd_multi_origin, parse_thermo,
+                    read_dump_frames, run_deck)
+
+L = 7.0
+NGROUPS = 8
+RATE = 2.0
+DT = 0.01
+FRAME = 25    # steps between MSD frames
+
+
+def header(plugin, shear):
+    box = (f"region box prism 0 {L} 0 {L} 0 {L} 0 0 0" if shear
+           else f"region box block 0 {L} 0 {L} 0 {L}")
+    n = int(3 * L**3)
+    return f"""plugin load {plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+{box}
+create_box 1 box
+create_atoms 1 random {n} 8191 NULL
+set type 1 diameter 0.54
+set type 1 mass 1.0
+velocity all create 1.0 4928 loop geom
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+"""
+
+
+def measure(build, tmp_path, pair, integrator):
+    """(D, D_sem, eta, eta_sem) for one pair setup."""
+    equil = header(build.plugin, False) + pair + f"""fix 1 all {integrator}
+timestep {DT}
+run 500
+dump u all custom {FRAME} traj.dump id xu yu zu
+dump_modify u sort id
+run 5000
+"""
+    run_deck(equil, tmp_path / "equil")
+    x = read_dump_frames(tmp_path / "equil" / "traj.dump", ["xu", "yu", "zu"])
+    lags, msd = msd_multi_origin(x, max_lag=80)
+    t = lags * FRAME * DT
+    # particle groups by id stride are statistically independent samples of D
+    slopes = [diffusion_coefficient(t, msd[:, k::NGROUPS].mean(axis=1), fit_from=5.0)
+              for k in range(NGROUPS)]
+    D, D_sem = np.mean(slopes), np.std(slopes, ddof=1) / np.sqrt(NGROUPS)
+
+    shear = header(build.plugin, True) + pair + f"""fix 1 all {integrator}
+fix 2 all deform 1 xy erate {RATE} remap v
+compute td all temp/deform
+compute p all pressure td
+thermo_style custom step c_td c_p[4]
+timestep {DT}
+thermo 10
+run 1000
+run 20000
+"""
+    th = parse_thermo(run_deck(shear, tmp_path / "shear").stdout)[-1]
+    pxy = block_average(th["c_p[4]"][1:], 20)
+    return D, D_sem, -pxy.mean / RATE, pxy.sem / RATE
+
+
+CASES = {
+    "gammaS0_vs_dpd": (
+        "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 0.0 1.0\n",
+        "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5\n",
+        "nve/sphere"),
+    "frozen_spin_vs_dpd_ext": (
+        "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n",
+        "pair_style dpd/ext 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25 0.25\n",
+        "nve"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_reduces_to_stock_lammps(build, tmp_path, case):
+    ours, stock, integrator = CASES[case]
+    a = measure(build, tmp_path / "dpdrot", ours, integrator)
+    b = measure(build, tmp_path / "stock", stock, integrator)
+    report = (f"{case}: D {a[0]:.4f}+-{a[1]:.4f} vs {b[0]:.4f}+-{b[1]:.4f}; "
+              f"eta {a[2]:.4f}+-{a[3]:.4f} vs {b[2]:.4f}+-{b[3]:.4f}")
+    print(report)
+    assert abs(a[0] - b[0]) < 3.5 * np.hypot(a[1], b[1]), report
+    assert abs(a[2] - b[2]) < 3.5 * np.hypot(a[3], b[3]), report
+    # the error bars are tight enough for the comparison to mean something
+    assert a[1] < 0.03 * a[0] and a[3] < 0.05 * a[2], report
