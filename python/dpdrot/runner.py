@@ -124,3 +124,11 @@ def read_dump_frames(path, columns):
             i += n
         i += 1
     return np.array(frames)
+
+
+def read_dump_box(path):
+    """Box lengths (3,) of the first frame of an orthogonal-box dump."""
+    with open(path) as fh:
+        lines = [fh.readline() for _ in range(9)]
+    k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: BOX BOUNDS"))
+    return np.array([float(b.split()[1]) - float(b.split()[0]) for b in lines[k + 1:k + 4]])

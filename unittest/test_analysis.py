@@ -1,0 +1,66 @@
+"""The analysis package on synthetic data with known answers."""
+
+import numpy as np
+import pytest
+
+from dpdrot import block_average, diffusion_coefficient, msd_multi_origin, parse_thermo, rdf
+
+
+def test_block_average_of_correlated_series():
+    # AR(1) with correlation c: the standard error of the mean is
+    # sigma / sqrt(n) * sqrt((1 + c) / (1 - c)); block averaging must recover it.
+    rng = np.random.default_rng(1)
+    c, n, reps = 0.9, 50000, 40
+    sems, means = [], []
+    for _ in range(reps):
+        x = np.empty(n)
+        x[0] = rng.normal()
+        noise = rng.normal(size=n) * np.sqrt(1 - c * c)
+        for k in range(1, n):
+            x[k] = c * x[k - 1] + noise[k]
+        s = block_average(x, 20)
+        sems.append(s.sem)
+        means.append(s.mean)
+    expected = np.sqrt((1 + c) / (1 - c) / n)
+    assert np.mean(sems) == pytest.approx(expected, rel=0.15)
+    assert np.std(means) == pytest.approx(expected, rel=0.3)
+
+
+def test_diffusion_of_random_walk():
+    rng = np.random.default_rng(2)
+    D, dt = 0.7, 0.1
+    steps = rng.normal(scale=np.sqrt(2 * D * dt), size=(2000, 200, 3))
+    x = np.cumsum(steps, axis=0)
+    lags, msd = msd_multi_origin(x, 50)
+    est = diffusion_coefficient(lags * dt, msd.mean(axis=1), fit_from=0.5)
+    assert est == pytest.approx(D, rel=0.03)
+
+
+def test_rdf_of_ideal_gas_is_one_and_excludes_overlaps():
+    rng = np.random.default_rng(3)
+    box = np.array([10.0, 10.0, 10.0])
+    frames = rng.uniform(0, 10, size=(20, 2000, 3))
+    r, g = rdf(frames, box, 4.0, 20)
+    assert np.allclose(g[2:], 1.0, atol=0.05)
+    # a simple cubic lattice: first neighbours at exactly the lattice spacing
+    grid = np.stack(np.meshgrid(*[np.arange(10.0)] * 3, indexing="ij"), -1).reshape(-1, 3)
+    r, g = rdf(grid[None] + 0.5, box, 1.5, 30)
+    assert g[r < 0.95].max() == 0.0
+    assert r[np.argmax(g)] == pytest.approx(1.0, abs=0.05)
+
+
+def test_parse_thermo_reads_each_run():
+    log = """LAMMPS
+   Step          Temp          Press
+         0   1.0            2.0
+        10   1.1            2.1
+Loop time of 0.1 on 1 procs
+   Step          Temp
+        10   1.1
+        20   1.2
+Loop time
+"""
+    runs = parse_thermo(log)
+    assert len(runs) == 2
+    assert list(runs[0]["Press"]) == [2.0, 2.1]
+    assert list(runs[1]["Step"]) == [10, 20]
