@@ -66,9 +66,10 @@ add_library(dpdrot_kernel INTERFACE)
 target_include_directories(dpdrot_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
 
 # --- the plugin ---------------------------------------------------------------------
-set(DPDROT_SOURCES src/dpdrotplugin.cpp src/pair_dpd_rot.cpp)
+set(DPDROT_SOURCES src/dpdrotplugin.cpp src/pair_dpd_rot.cpp src/pair_exp_colloid.cpp
+  src/fix_mvv_rot.cpp)
 if(DPDROT_OPENMP)
-  list(APPEND DPDROT_SOURCES src/pair_dpd_rot_omp.cpp)
+  list(APPEND DPDROT_SOURCES src/pair_dpd_rot_omp.cpp src/pair_exp_colloid_omp.cpp)
 endif()
 add_library(dpdrotplugin MODULE ${DPDROT_SOURCES})
 target_include_directories(dpdrotplugin PRIVATE ${LAMMPS_HEADER_DIR})
@@ -102,7 +103,7 @@ if(DPDROT_TESTS)
     set(SYSTEM_PYTHON python3)
   endif()
   add_test(NAME pytest
-    COMMAND ${SYSTEM_PYTHON} -m pytest -q -ra ${CMAKE_CURRENT_SOURCE_DIR}/unittest
+    COMMAND ${SYSTEM_PYTHON} -m pytest -q -ra -n 2 --dist loadfile ${CMAKE_CURRENT_SOURCE_DIR}/unittest
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(pytest PROPERTIES ENVIRONMENT "DPDROT_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 3000)
 endif()

@@ -24,7 +24,7 @@ SECONDS=0
 # ---- 1. Debian packages --------------------------------------------------------------
 debs="g++ cmake ninja-build pkg-config dpkg-dev xz-utils ca-certificates
       libopenmpi-dev openmpi-bin libeigen3-dev librandom123-dev libgtest-dev
-      python3 python3-numpy python3-scipy python3-matplotlib python3-pytest"
+      python3 python3-numpy python3-scipy python3-matplotlib python3-pytest python3-pytest-xdist"
 missing=""
 for p in $debs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

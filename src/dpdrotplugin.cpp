@@ -6,9 +6,14 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include <cstring>
+
+#include "fix_mvv_rot.h"
 #include "pair_dpd_rot.h"
+#include "pair_exp_colloid.h"
 #ifdef DPDROT_HAVE_OPENMP
 #include "pair_dpd_rot_omp.h"
+#include "pair_exp_colloid_omp.h"
 #endif
 
 using namespace LAMMPS_NS;
@@ -29,7 +34,9 @@ void register_style(lammpsplugin_regfunc reg, void *lmp, void *handle, const cha
   plugin.name = name;
   plugin.info = info;
   plugin.author = "DPD-ROT developers";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) creator;
+  // pair styles are made from (lmp), fixes from (lmp, narg, arg)
+  if (strcmp(style, "fix") == 0) plugin.creator.v2 = (lammpsplugin_factory2 *) creator;
+  else plugin.creator.v1 = (lammpsplugin_factory1 *) creator;
   plugin.handle = handle;
   (*reg)(&plugin, lmp);
 }
@@ -41,8 +48,16 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "pair", "dpd/rot",
                  "rotational DPD of Pan, Caswell & Karniadakis (DPD-ROT)",
                  (void *) &make_pair<PairDPDRot>);
+  register_style(reg, lmp, handle, "pair", "exp/colloid",
+                 "exponential colloid repulsion (DPD-ROT)", (void *) &make_pair<PairExpColloid>);
+  register_style(reg, lmp, handle, "fix", "mvv/rot",
+                 "modified velocity Verlet with spins, Lees-Edwards safe (DPD-ROT)",
+                 (void *) &make_fix<FixMVVRot>);
 #ifdef DPDROT_HAVE_OPENMP
   register_style(reg, lmp, handle, "pair", "dpd/rot/omp",
                  "rotational DPD, OpenMP version (DPD-ROT)", (void *) &make_pair<PairDPDRotOMP>);
+  register_style(reg, lmp, handle, "pair", "exp/colloid/omp",
+                 "exponential colloid repulsion, OpenMP version (DPD-ROT)",
+                 (void *) &make_pair<PairExpColloidOMP>);
 #endif
 }

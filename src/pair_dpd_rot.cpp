@@ -11,6 +11,8 @@
 #include "pair_dpd_rot.h"
 #include "pair_dpd_rot_impl.h"
 
+#include "dpdrot_pair_io.h"
+
 #include "atom.h"
 #include "citeme.h"
 #include "comm.h"
@@ -41,8 +43,7 @@ static const char cite_pair_dpd_rot[] =
 
 PairDPDRot::PairDPDRot(LAMMPS *lmp) :
     Pair(lmp), temperature(0.0), cut_global(0.0), seed(0), noise_kind(DPDRot::NOISE_GAUSSIAN),
-    a(nullptr), gammaC(nullptr), gammaS(nullptr), sexp(nullptr), bexp(nullptr), cut(nullptr),
-    expflag(nullptr)
+    a(nullptr), gammaC(nullptr), gammaS(nullptr), sexp(nullptr), bexp(nullptr), cut(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(cite_pair_dpd_rot);
   writedata = 1;
@@ -64,7 +65,6 @@ PairDPDRot::~PairDPDRot()
     memory->destroy(sexp);
     memory->destroy(bexp);
     memory->destroy(cut);
-    memory->destroy(expflag);
   }
 }
 
@@ -100,13 +100,11 @@ void PairDPDRot::allocate()
   memory->create(sexp, n + 1, n + 1, "pair:s");
   memory->create(bexp, n + 1, n + 1, "pair:b");
   memory->create(cut, n + 1, n + 1, "pair:cut");
-  memory->create(expflag, n + 1, n + 1, "pair:expflag");
   for (int i = 0; i <= n; i++)
     for (int j = 0; j <= n; j++) {
       setflag[i][j] = 0;
       cutsq[i][j] = a[i][j] = gammaC[i][j] = gammaS[i][j] = bexp[i][j] = cut[i][j] = 0.0;
       sexp[i][j] = 1.0;
-      expflag[i][j] = 0;
     }
   coeffs.assign((n + 1) * (n + 1), DPDRot::PairCoeffs());
   kinds.assign((n + 1) * (n + 1), 0);
@@ -174,8 +172,7 @@ void PairDPDRot::coeff(int narg, char **arg)
   if (s_one <= 0.0) error->all(FLERR, "Pair dpd/rot envelope exponent s {} must be > 0", arg[5]);
 
   double cut_one = cut_global;
-  double b_one = 0.0;
-  int exp_one = 0;
+  double b_one = 0.0;    // b > 0 selects the exponential law
   int iarg = 6;
   if (iarg < narg && strcmp(arg[iarg], "exp") != 0) {
     cut_one = utils::numeric(FLERR, arg[iarg], false, lmp);
@@ -187,7 +184,6 @@ void PairDPDRot::coeff(int narg, char **arg)
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff (dpd/rot) exp", error);
       b_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (b_one <= 0.0) error->all(FLERR, "Pair dpd/rot exp b {} must be > 0", arg[iarg + 1]);
-      exp_one = 1;
       iarg += 2;
     } else {
       error->all(FLERR, "Unknown pair_coeff (dpd/rot) keyword: {}", arg[iarg]);
@@ -203,7 +199,6 @@ void PairDPDRot::coeff(int narg, char **arg)
       sexp[i][j] = s_one;
       cut[i][j] = cut_one;
       bexp[i][j] = b_one;
-      expflag[i][j] = exp_one;
       setflag[i][j] = 1;
       count++;
     }
@@ -235,7 +230,7 @@ void PairDPDRot::coeffs_to_kernel(int i, int j)
   const int ntp1 = atom->ntypes + 1;
   DPDRot::PairCoeffs c;
   c.a = a[i][j];
-  c.b = expflag[i][j] ? bexp[i][j] : 0.0;
+  c.b = bexp[i][j];
   c.gammaC = gammaC[i][j];
   c.gammaS = gammaS[i][j];
   c.s = sexp[i][j];
@@ -243,8 +238,7 @@ void PairDPDRot::coeffs_to_kernel(int i, int j)
   c.finalize(force->boltz * temperature);
 
   int cons = DPDRot::CONS_NONE;
-  if (expflag[i][j]) cons = DPDRot::CONS_EXP;
-  else if (a[i][j] != 0.0) cons = DPDRot::CONS_LINEAR;
+  if (a[i][j] != 0.0) cons = bexp[i][j] > 0.0 ? DPDRot::CONS_EXP : DPDRot::CONS_LINEAR;
   const bool shear = gammaS[i][j] > 0.0;
   const int kind = DPDRot::kernel_kind(cons, DPDRot::envelope_kind(c.s), shear);
   coeffs[i * ntp1 + j] = coeffs[j * ntp1 + i] = c;
@@ -266,7 +260,6 @@ double PairDPDRot::init_one(int i, int j)
   sexp[j][i] = sexp[i][j];
   bexp[j][i] = bexp[i][j];
   cut[j][i] = cut[i][j];
-  expflag[j][i] = expflag[i][j];
   coeffs_to_kernel(i, j);
   return cut[i][j];
 }
@@ -291,19 +284,7 @@ bool PairDPDRot::any_shear() const
 void PairDPDRot::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) {
-        fwrite(&a[i][j], sizeof(double), 1, fp);
-        fwrite(&gammaC[i][j], sizeof(double), 1, fp);
-        fwrite(&gammaS[i][j], sizeof(double), 1, fp);
-        fwrite(&sexp[i][j], sizeof(double), 1, fp);
-        fwrite(&cut[i][j], sizeof(double), 1, fp);
-        fwrite(&bexp[i][j], sizeof(double), 1, fp);
-        fwrite(&expflag[i][j], sizeof(int), 1, fp);
-      }
-    }
+  DPDRotIO::write_pair_tables(fp, atom->ntypes, setflag, {a, gammaC, gammaS, sexp, cut, bexp});
 }
 
 /* ---------------------------------------------------------------------- */
@@ -312,30 +293,7 @@ void PairDPDRot::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   allocate();
-  const int me = comm->me;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j]) {
-        if (me == 0) {
-          utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &gammaC[i][j], sizeof(double), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &gammaS[i][j], sizeof(double), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &sexp[i][j], sizeof(double), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &cut[i][j], sizeof(double), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &bexp[i][j], sizeof(double), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &expflag[i][j], sizeof(int), 1, fp, nullptr, error);
-        }
-        MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
-        MPI_Bcast(&gammaC[i][j], 1, MPI_DOUBLE, 0, world);
-        MPI_Bcast(&gammaS[i][j], 1, MPI_DOUBLE, 0, world);
-        MPI_Bcast(&sexp[i][j], 1, MPI_DOUBLE, 0, world);
-        MPI_Bcast(&cut[i][j], 1, MPI_DOUBLE, 0, world);
-        MPI_Bcast(&bexp[i][j], 1, MPI_DOUBLE, 0, world);
-        MPI_Bcast(&expflag[i][j], 1, MPI_INT, 0, world);
-      }
-    }
+  DPDRotIO::read_pair_tables(lmp, fp, atom->ntypes, setflag, {a, gammaC, gammaS, sexp, cut, bexp});
 }
 
 /* ---------------------------------------------------------------------- */
@@ -353,27 +311,20 @@ void PairDPDRot::write_restart_settings(FILE *fp)
 
 void PairDPDRot::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &temperature, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &cut_global, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &seed, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &noise_kind, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
-  }
-  MPI_Bcast(&temperature, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&cut_global, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&seed, 1, MPI_INT, 0, world);
-  MPI_Bcast(&noise_kind, 1, MPI_INT, 0, world);
-  MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
+  DPDRotIO::read_setting(lmp, fp, temperature);
+  DPDRotIO::read_setting(lmp, fp, cut_global);
+  DPDRotIO::read_setting(lmp, fp, seed);
+  DPDRotIO::read_setting(lmp, fp, noise_kind);
+  DPDRotIO::read_setting(lmp, fp, mix_flag);
   // the counter-based stream needs no state beyond the seed
   noise = DPDRot::PairNoise(static_cast<uint32_t>(seed), DPDRot::STREAM_PAIR_FORCE);
 }
 
 /* ---------------------------------------------------------------------- */
 
-static void print_coeff_tail(FILE *fp, double b, int expflag)
+static void print_coeff_tail(FILE *fp, double b)
 {
-  if (expflag) fprintf(fp, " exp %.15g", b);
+  if (b > 0.0) fprintf(fp, " exp %.15g", b);
   fputc('\n', fp);
 }
 
@@ -382,7 +333,7 @@ void PairDPDRot::write_data(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++) {
     fprintf(fp, "%d %.15g %.15g %.15g %.15g %.15g", i, a[i][i], gammaC[i][i], gammaS[i][i],
             sexp[i][i], cut[i][i]);
-    print_coeff_tail(fp, bexp[i][i], expflag[i][i]);
+    print_coeff_tail(fp, bexp[i][i]);
   }
 }
 
@@ -392,7 +343,7 @@ void PairDPDRot::write_data_all(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fprintf(fp, "%d %d %.15g %.15g %.15g %.15g %.15g", i, j, a[i][j], gammaC[i][j],
               gammaS[i][j], sexp[i][j], cut[i][j]);
-      print_coeff_tail(fp, bexp[i][j], expflag[i][j]);
+      print_coeff_tail(fp, bexp[i][j]);
     }
 }
 
@@ -410,7 +361,7 @@ double PairDPDRot::single(int, int, int itype, int jtype, double rsq, double,
   const double wd = 1.0 - r * c.rcinv;
   double energy = 0.0;
   double fmag = 0.0;
-  if (expflag[itype][jtype])
+  if (bexp[itype][jtype] > 0.0)
     fmag = DPDRot::conservative<DPDRot::CONS_EXP, true>(c, r, wd, energy);
   else
     fmag = DPDRot::conservative<DPDRot::CONS_LINEAR, true>(c, r, wd, energy);

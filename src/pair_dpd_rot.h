@@ -60,8 +60,8 @@ class PairDPDRot : public Pair {
   DPDRot::PairNoise noise;
 
   // user coefficients per type pair (for restart, data files, fix adapt)
-  double **a, **gammaC, **gammaS, **sexp, **bexp, **cut;
-  int **expflag;
+  double **a, **gammaC, **gammaS, **sexp, **cut;
+  double **bexp;    // exponential steepness b; 0 = linear law
 
   // precomputed per type pair, flat (ntypes+1)^2
   std::vector<DPDRot::PairCoeffs> coeffs;

@@ -35,3 +35,26 @@ def read_last_dump(path):
     lines = open(path).read().splitlines()
     start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
     return np.array([[float(v) for v in l.split()] for l in lines[start + 1:]])
+
+
+# a solvent-colloid mixture exercising every kernel: linear ss, exponential cs and cc,
+# shear friction of the paper's size between colloid and solvent
+MIXTURE_PAIRS = """pair_style dpd/rot 1.0 1.0 34387
+pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
+pair_coeff 1 2 30.0 500 1800 0.25 1.6 exp 3.0
+pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
+"""
+
+
+def mixture(plugin, L=6.0, ncol=8, boundary="p p p"):
+    # colloids first (kept apart), then solvent, then the solvent inside colloids removed
+    colloids = f"create_atoms 2 random {ncol} 777 NULL overlap 2.2 maxtry 1000"
+    deck = solvent_box(plugin, L=L, ntypes=2, boundary=boundary, extra_create=colloids,
+                       velocities=False)
+    return deck + f"""set type 2 diameter 1.96
+set type 2 mass 10.0
+velocity all create 1.0 4928 loop geom
+group sol type 1
+group col type 2
+{MIXTURE_PAIRS}delete_atoms overlap 0.9 sol col
+"""

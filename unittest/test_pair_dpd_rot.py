@@ -5,32 +5,9 @@ import numpy as np
 import pytest
 
 from dpdrot import block_average, parse_thermo, run_deck
-from decks import dump_positions, read_last_dump, solvent_box
+from decks import MIXTURE_PAIRS, dump_positions, mixture, read_last_dump, solvent_box
 
 SOLVENT = "pair_style dpd/rot 1.0 1.0 34387\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
-
-# a solvent-colloid mixture exercising every kernel: linear ss, exponential cs and cc,
-# shear friction of the paper's size between colloid and solvent
-MIXTURE_PAIRS = """pair_style dpd/rot 1.0 1.0 34387
-pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
-pair_coeff 1 2 30.0 500 1800 0.25 1.6 exp 3.0
-pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
-"""
-
-
-def mixture(plugin, L=6.0, ncol=8, boundary="p p p"):
-    # colloids first (kept apart), then solvent, then the solvent inside colloids removed
-    colloids = f"create_atoms 2 random {ncol} 777 NULL overlap 2.2 maxtry 1000"
-    deck = solvent_box(plugin, L=L, ntypes=2, boundary=boundary, extra_create=colloids,
-                       velocities=False)
-    return deck + f"""set type 2 diameter 1.96
-set type 2 mass 10.0
-velocity all create 1.0 4928 loop geom
-group sol type 1
-group col type 2
-{MIXTURE_PAIRS}delete_atoms overlap 0.9 sol col
-"""
-
 
 def test_linear_momentum_conserved(build, tmp_path):
     deck = mixture(build.plugin) + """
@@ -52,9 +29,9 @@ run 1000
     assert drift < 1e-10, drift
 
 
-def test_angular_momentum_conserved_in_open_cluster(build, tmp_path):
-    # non-periodic box: orbital (m r x v) plus spin (I omega, I = 0.4 m R^2) is conserved
-    deck = f"""plugin load {build.plugin}
+def open_cluster_deck(plugin, integrator):
+    """A non-periodic cluster of solvent and three colloids with net rotation."""
+    return f"""plugin load {plugin}
 units lj
 atom_style sphere
 comm_modify vel yes
@@ -81,14 +58,18 @@ variable ly atom mass*(z*vx-x*vz)+0.4*mass*radius*radius*c_w[2]
 variable lz atom mass*(x*vy-y*vx)+0.4*mass*radius*radius*c_w[3]
 variable ox atom mass*(y*vz-z*vy)
 compute L all reduce sum v_lx v_ly v_lz v_ox
-fix 1 all nve/sphere
+fix 1 all {integrator}
 timestep 0.0002
 thermo_style custom step c_L[1] c_L[2] c_L[3] c_L[4]
 thermo_modify format float %.17g norm no
 thermo 100
 run 1000
 """
-    th = parse_thermo(run_deck(deck, tmp_path).stdout)[-1]
+
+
+def check_angular_momentum(build, tmp_path, integrator):
+    # non-periodic box: orbital (m r x v) plus spin (I omega, I = 0.4 m R^2) is conserved
+    th = parse_thermo(run_deck(open_cluster_deck(build.plugin, integrator), tmp_path).stdout)[-1]
     L = np.stack([th["c_L[1]"], th["c_L[2]"], th["c_L[3]"]], axis=1)
     scale = np.linalg.norm(L[0])
     assert scale > 1.0    # the cluster does carry angular momentum
@@ -96,6 +77,10 @@ run 1000
     assert rel < 1e-10, rel
     # and spin really is exchanged: the orbital part alone changes
     assert np.ptp(th["c_L[4]"]) > 1e-6 * scale
+
+
+def test_angular_momentum_conserved_in_open_cluster(build, tmp_path):
+    check_angular_momentum(build, tmp_path, "nve/sphere")
 
 
 def temperatures(build, deck, tmp_path, nblocks=10):
@@ -162,15 +147,6 @@ run 500
 """
     th = parse_thermo(run_deck(deck, tmp_path).stdout)[-1]
     assert np.all(th["c_tr"] == 0.0)
-
-
-@pytest.fixture(scope="module")
-def mixture_data(build, tmp_path_factory):
-    """One serial run writes the starting state, so every variant starts identically
-    (random insertion with overlap checks depends on the decomposition)."""
-    path = tmp_path_factory.mktemp("mixture")
-    run_deck(mixture(build.plugin) + "write_data mixture.data nocoeff\n", path)
-    return path / "mixture.data"
 
 
 def from_data(plugin, data, newton="on", skin=0.3):

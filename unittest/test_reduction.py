@@ -27,6 +27,8 @@ def header(plugin, shear):
     box = (f"region box prism 0 {L} 0 {L} 0 {L} 0 0 0" if shear
            else f"region box block 0 {L} 0 {L} 0 {L}")
     n = int(3 * L**3)
+    # sheared boxes start in the frame of temp/deform: u_x = rate (y - ylo)
+    ramp = f"velocity all ramp vx 0 {RATE * L} y 0 {L} sum yes\n" if shear else ""
     return f"""plugin load {plugin}
 units lj
 atom_style sphere
@@ -37,7 +39,7 @@ create_atoms 1 random {n} 8191 NULL
 set type 1 diameter 0.54
 set type 1 mass 1.0
 velocity all create 1.0 4928 loop geom
-neighbor 0.3 bin
+{ramp}neighbor 0.3 bin
 neigh_modify every 1 delay 0 check yes
 """
 

@@ -18,7 +18,7 @@ from dpdrot import block_average, rdf, read_dump_box, read_dump_frames  # noqa: 
 R_COLLOID = 0.98
 
 
-def main(run_dir="."):
+def main(run_dir=".", mode="quick"):
     run = Path(run_dir)
     frames = read_dump_frames(run / "positions.dump", ["type", "x", "y", "z"])
     box = read_dump_box(run / "positions.dump")

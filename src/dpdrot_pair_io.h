@@ -1,0 +1,59 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DPD-ROT: restart I/O of per-type-pair coefficient tables, shared by the
+   package's pair styles (proc 0 writes/reads, then broadcasts).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_DPDROT_PAIR_IO_H
+#define LMP_DPDROT_PAIR_IO_H
+
+#include "comm.h"
+#include "error.h"
+#include "lammps.h"
+#include "utils.h"
+
+#include <cstdio>
+#include <initializer_list>
+#include <mpi.h>
+
+namespace LAMMPS_NS {
+namespace DPDRotIO {
+
+  // for each i <= j: setflag, then (if set) one double from every table
+  inline void write_pair_tables(FILE *fp, int ntypes, int **setflag,
+                                std::initializer_list<double **> tables)
+  {
+    for (int i = 1; i <= ntypes; i++)
+      for (int j = i; j <= ntypes; j++) {
+        fwrite(&setflag[i][j], sizeof(int), 1, fp);
+        if (setflag[i][j])
+          for (double **t : tables) fwrite(&t[i][j], sizeof(double), 1, fp);
+      }
+  }
+
+  inline void read_pair_tables(LAMMPS *lmp, FILE *fp, int ntypes, int **setflag,
+                               std::initializer_list<double **> tables)
+  {
+    const int me = lmp->comm->me;
+    for (int i = 1; i <= ntypes; i++)
+      for (int j = i; j <= ntypes; j++) {
+        if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, lmp->error);
+        MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, lmp->world);
+        if (!setflag[i][j]) continue;
+        for (double **t : tables) {
+          if (me == 0) utils::sfread(FLERR, &t[i][j], sizeof(double), 1, fp, nullptr, lmp->error);
+          MPI_Bcast(&t[i][j], 1, MPI_DOUBLE, 0, lmp->world);
+        }
+      }
+  }
+
+  // scalar settings: proc 0 reads, everyone receives
+  template <class T> inline void read_setting(LAMMPS *lmp, FILE *fp, T &value)
+  {
+    if (lmp->comm->me == 0) utils::sfread(FLERR, &value, sizeof(T), 1, fp, nullptr, lmp->error);
+    MPI_Bcast(&value, sizeof(T), MPI_BYTE, 0, lmp->world);
+  }
+
+}    // namespace DPDRotIO
+}    // namespace LAMMPS_NS
+
+#endif

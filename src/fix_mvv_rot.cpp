@@ -1,0 +1,345 @@
+/* ----------------------------------------------------------------------
+   DPD-ROT: fix mvv/rot.
+
+   Modified velocity Verlet (Groot & Warren, J. Chem. Phys. 107 (1997) 4423)
+   for positions, velocities and spins:
+     x  += dt v + dt^2 F / 2m
+     v~  = v + lambda dt F/m,   W~ = W + lambda dt T/I   (seen by the pair style)
+     F', T' from x, v~, W~
+     v   = v~ + (1/2 - lambda) dt F/m + dt F'/2m,  and the same for W.
+   Only the increments (from the stored F, T) are kept between the two halves,
+   never a velocity, so velocities that fix deform ... remap v changes in between
+   stay consistent. With lambda = 1/2 the update is fix nve/sphere, bit for bit.
+------------------------------------------------------------------------- */
+
+#include "fix_mvv_rot.h"
+
+#include "pair_dpd_rot.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static constexpr int NSTORE = 6;    // F (3) and T (3)
+
+/* ---------------------------------------------------------------------- */
+
+FixMVVRot::FixMVVRot(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), lambda(0.5), inertia(0.4), dtv(0.0), dtf(0.0), dtl(0.0), rotate(true),
+    use_stored(false), stored_step(-1), fstore(nullptr)
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Fix mvv/rot requires atom_style sphere (per-atom radius, rmass, omega, "
+                      "torque)");
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "lambda") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix mvv/rot lambda", error);
+      lambda = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (lambda <= 0.0 || lambda > 1.0)
+        error->all(FLERR, "Fix mvv/rot lambda {} must be in (0, 1]", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "inertia") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix mvv/rot inertia", error);
+      inertia = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (inertia <= 0.0)
+        error->all(FLERR, "Fix mvv/rot inertia factor {} must be > 0", arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Unknown fix mvv/rot keyword: {}", arg[iarg]);
+    }
+  }
+
+  time_integrate = 1;
+  restart_global = 1;
+  restart_peratom = 1;
+
+  FixMVVRot::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < NSTORE; k++) fstore[i][k] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixMVVRot::~FixMVVRot()
+{
+  if (copymode) return;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(fstore);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixMVVRot::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMVVRot::init()
+{
+  reset_dt();
+
+  // skip the spin update when no pair can exert a torque (dpd/rot with gammaS = 0
+  // everywhere): a scene pays only for what it uses
+  rotate = true;
+  if (force->pair) {
+    auto dpdrot = dynamic_cast<PairDPDRot *>(force->pair_match("^dpd/rot", 0));
+    if (dpdrot && (force->pair == dpdrot) && !dpdrot->any_shear()) rotate = false;
+  }
+
+  if (rotate) {
+    const double *radius = atom->radius;
+    const int *mask = atom->mask;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & groupbit) && radius[i] <= 0.0)
+        error->one(FLERR,
+                   "Fix mvv/rot needs a positive radius for atom {} to integrate its spin "
+                   "(set its diameter, or use gammaS = 0 so that no torque acts)",
+                   atom->tag[i]);
+  }
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && !(rmass[i] > 0.0))
+      error->one(FLERR, "Fix mvv/rot needs a positive mass for atom {}", atom->tag[i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMVVRot::reset_dt()
+{
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+  dtl = lambda * update->dt * force->ftm2v;
+}
+
+/* ----------------------------------------------------------------------
+   a run that starts where the stored forces were computed continues from them
+   (exactly as if it had never stopped); otherwise from the forces setup computed
+------------------------------------------------------------------------- */
+
+void FixMVVRot::setup(int /*vflag*/)
+{
+  use_stored = (stored_step == update->ntimestep);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMVVRot::initial_integrate(int /*vflag*/)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  int nlocal = atom->nlocal;
+  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+
+  if (use_stored) {
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) {
+        f[i][0] = fstore[i][0];
+        f[i][1] = fstore[i][1];
+        f[i][2] = fstore[i][2];
+        if (rotate) {
+          torque[i][0] = fstore[i][3];
+          torque[i][1] = fstore[i][4];
+          torque[i][2] = fstore[i][5];
+        }
+      }
+    use_stored = false;
+  }
+
+  const double dtlrotate = dtl / inertia;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    // position from the half-step velocity, then the predicted velocity v~
+    const double dtfm = dtf / rmass[i];
+    const double dtlm = dtl / rmass[i];
+    for (int d = 0; d < 3; d++) {
+      const double vhalf = v[i][d] + dtfm * f[i][d];
+      x[i][d] += dtv * vhalf;
+      v[i][d] += dtlm * f[i][d];
+    }
+    if (rotate) {
+      const double rr = radius[i] * radius[i] * rmass[i];
+      const double dtlirot = dtlrotate / rr;
+      omega[i][0] += dtlirot * torque[i][0];
+      omega[i][1] += dtlirot * torque[i][1];
+      omega[i][2] += dtlirot * torque[i][2];
+    }
+    // keep F and T of this step: the correction (1/2 - lambda) dt F/m is applied
+    // in final_integrate, on whatever velocity the atom carries by then
+    fstore[i][0] = f[i][0];
+    fstore[i][1] = f[i][1];
+    fstore[i][2] = f[i][2];
+    if (rotate) {
+      fstore[i][3] = torque[i][0];
+      fstore[i][4] = torque[i][1];
+      fstore[i][5] = torque[i][2];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMVVRot::final_integrate()
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  int nlocal = atom->nlocal;
+  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+
+  // (1/2 - lambda) dt: the part of the old force the predictor did not apply
+  const bool correct = lambda != 0.5;
+  const double dtc = dtf - dtl;
+  const double dtfrotate = dtf / inertia;
+  const double dtcrotate = dtc / inertia;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / rmass[i];
+    if (correct) {
+      const double dtcm = dtc / rmass[i];
+      v[i][0] += dtcm * fstore[i][0];
+      v[i][1] += dtcm * fstore[i][1];
+      v[i][2] += dtcm * fstore[i][2];
+    }
+    v[i][0] += dtfm * f[i][0];
+    v[i][1] += dtfm * f[i][1];
+    v[i][2] += dtfm * f[i][2];
+    fstore[i][0] = f[i][0];
+    fstore[i][1] = f[i][1];
+    fstore[i][2] = f[i][2];
+    if (rotate) {
+      const double rr = radius[i] * radius[i] * rmass[i];
+      if (correct) {
+        const double dtcirot = dtcrotate / rr;
+        omega[i][0] += dtcirot * fstore[i][3];
+        omega[i][1] += dtcirot * fstore[i][4];
+        omega[i][2] += dtcirot * fstore[i][5];
+      }
+      const double dtirotate = dtfrotate / rr;
+      omega[i][0] += dtirotate * torque[i][0];
+      omega[i][1] += dtirotate * torque[i][1];
+      omega[i][2] += dtirotate * torque[i][2];
+      fstore[i][3] = torque[i][0];
+      fstore[i][4] = torque[i][1];
+      fstore[i][5] = torque[i][2];
+    }
+    check_finite(i);
+  }
+  stored_step = update->ntimestep;
+}
+
+/* ----------------------------------------------------------------------
+   a blow-up stops the run with a clear message instead of spreading NaN
+------------------------------------------------------------------------- */
+
+void FixMVVRot::check_finite(int i) const
+{
+  const double *v = atom->v[i];
+  const double *w = atom->omega[i];
+  if (!std::isfinite(v[0] + v[1] + v[2] + w[0] + w[1] + w[2]))
+    error->one(FLERR,
+               "Fix mvv/rot: non-finite velocity or spin of atom {} at step {} "
+               "(time step too large for the frictions?)",
+               atom->tag[i], update->ntimestep);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixMVVRot::memory_usage()
+{
+  return (double) atom->nmax * NSTORE * sizeof(double);
+}
+
+void FixMVVRot::grow_arrays(int nmax)
+{
+  memory->grow(fstore, nmax, NSTORE, "mvv/rot:fstore");
+}
+
+void FixMVVRot::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < NSTORE; k++) fstore[j][k] = fstore[i][k];
+}
+
+int FixMVVRot::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NSTORE; k++) buf[k] = fstore[i][k];
+  return NSTORE;
+}
+
+int FixMVVRot::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NSTORE; k++) fstore[nlocal][k] = buf[k];
+  return NSTORE;
+}
+
+int FixMVVRot::pack_restart(int i, double *buf)
+{
+  buf[0] = NSTORE + 1;
+  for (int k = 0; k < NSTORE; k++) buf[k + 1] = fstore[i][k];
+  return NSTORE + 1;
+}
+
+void FixMVVRot::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < NSTORE; k++) fstore[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixMVVRot::size_restart(int /*nlocal*/)
+{
+  return NSTORE + 1;
+}
+
+int FixMVVRot::maxsize_restart()
+{
+  return NSTORE + 1;
+}
+
+void FixMVVRot::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    double list[3] = {static_cast<double>(stored_step), lambda, inertia};
+    int n = 3 * sizeof(double);
+    fwrite(&n, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 3, fp);
+  }
+}
+
+void FixMVVRot::restart(char *buf)
+{
+  auto list = (double *) buf;
+  stored_step = static_cast<bigint>(list[0]);
+  // a changed integrator setting starts afresh from the forces setup computes
+  if (list[1] != lambda || list[2] != inertia) stored_step = -1;
+}

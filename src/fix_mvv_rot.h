@@ -1,0 +1,62 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DPD-ROT: fix mvv/rot, Groot-Warren modified velocity Verlet for
+   translation and rotation, safe under Lees-Edwards (fix deform remap v).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(mvv/rot,FixMVVRot);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_MVV_ROT_H
+#define LMP_FIX_MVV_ROT_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixMVVRot : public Fix {
+ public:
+  FixMVVRot(class LAMMPS *, int, char **);
+  ~FixMVVRot() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void reset_dt() override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ protected:
+  double lambda;       // prediction weight of the new velocity
+  double inertia;      // I = inertia * m * R^2
+  double dtv, dtf, dtl;
+  bool rotate;         // integrate spins (off when no pair can exert a torque)
+  bool use_stored;     // first step after a setup continues from the stored forces
+  bigint stored_step;  // timestep at which the stored forces were computed
+
+  // per atom: force and torque of the last completed step. They give the
+  // predictor increments (1/2 - lambda) dt F/m, applied on the velocity that the
+  // atom carries then, so a Lees-Edwards remap of v in between stays correct; and
+  // they let a later run or a restart continue exactly.
+  double **fstore;
+
+  void check_finite(int i) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,137 @@
+"""pair_style exp/colloid: force law, conservation, equivalence with the fused
+dpd/rot ... exp b path, and input errors."""
+
+import signal
+
+import numpy as np
+import pytest
+
+from dpdrot import parse_thermo, run_deck
+from decks import dump_positions, mixture, read_last_dump
+
+A, B, RC = 30.0, 3.0, 1.6
+
+
+def atomic_box(plugin, n=400, L=8.0, style="atomic"):
+    mass = "mass * 1.0" if style == "atomic" else "set group all mass 1.0"
+    return f"""plugin load {plugin}
+units lj
+atom_style {style}
+region box block 0 {L} 0 {L} 0 {L}
+create_box 2 box
+create_atoms 1 random {n} 4242 NULL
+create_atoms 2 random {n // 10} 4343 NULL
+{mass}
+velocity all create 1.0 87287 loop geom
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+"""
+
+
+def test_pair_write_force_is_minus_energy_gradient(build, tmp_path):
+    deck = atomic_box(build.plugin) + f"""pair_style exp/colloid {RC}
+pair_coeff * * {A} {B}
+pair_write 1 2 2001 r 1e-6 {RC} table.txt EXP
+"""
+    run_deck(deck, tmp_path)
+    data = np.loadtxt(tmp_path / "table.txt", skiprows=5)
+    r, e, f = data[:, 1], data[:, 2], data[:, 3]
+    expect_f = A / (1 - np.exp(-B)) * (np.exp(-B * r / RC) - np.exp(-B))
+    assert np.allclose(f, expect_f, rtol=1e-12, atol=1e-12)
+    # central differences of the energy on the uniform grid
+    h = r[1] - r[0]
+    fd = -(e[2:] - e[:-2]) / (2 * h)
+    assert np.abs(fd - f[1:-1]).max() < 1e-5 * A
+    assert f[0] == pytest.approx(A, rel=1e-5)     # F(0) = a
+    assert abs(f[-1]) < 1e-12 and abs(e[-1]) < 1e-12    # F(rc) = E(rc) = 0
+
+
+def test_third_law_and_energy_conservation(build, tmp_path):
+    # random configuration: the total force vanishes; then NVE (no thermostat): after
+    # the overlaps of the random start have relaxed, dt = 0.0025 conserves the total
+    # energy to within 5e-5 kT per particle over 20000 steps (velocity Verlet: the
+    # error scales as dt^2; 3e-5 measured, 8e-5 at dt = 0.005)
+    deck = atomic_box(build.plugin) + f"""pair_style exp/colloid {RC}
+pair_coeff * * {A} {B}
+compute fsum all reduce sum fx fy fz
+variable fabs equal sqrt(c_fsum[1]^2+c_fsum[2]^2+c_fsum[3]^2)
+variable etot equal etotal
+thermo_style custom step v_fabs pe ke etotal
+thermo_modify format float %.15g norm yes
+run 0
+fix 1 all nve
+timestep 0.0025
+thermo 100
+run 2000
+run 20000
+"""
+    runs = parse_thermo(run_deck(deck, tmp_path).stdout)
+    assert runs[0]["PotEng"][0] > 1.0     # the random start has real overlaps
+    assert runs[0]["v_fabs"][0] < 1e-9
+    nve = runs[-1]
+    drift = np.abs(nve["TotEng"] - nve["TotEng"][0]).max()
+    assert drift < 5e-5, drift
+    assert np.ptp(nve["PotEng"]) > 0.01    # energy does flow between kinetic and potential
+    assert nve["v_fabs"].max() < 1e-9
+
+
+FUSED = """pair_style dpd/rot 1.0 1.0 34387
+pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
+pair_coeff 1 2 30.0 500 1800 0.25 1.6 exp 3.0
+pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
+"""
+OVERLAY = """pair_style hybrid/overlay dpd/rot 1.0 1.0 34387 exp/colloid 1.0
+pair_coeff 1 1 dpd/rot 25.0 4.5 4.5 0.25 1.0
+pair_coeff 1 2 dpd/rot 0.0 500 1800 0.25 1.6
+pair_coeff 2 2 dpd/rot 0.0 0.045 0.045 0.25 2.4
+pair_coeff 1 2 exp/colloid 30.0 3.0 1.6
+pair_coeff 2 2 exp/colloid 100.0 5.0 2.4
+"""
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_overlay_equals_fused(build, tmp_path, nprocs):
+    base = mixture(build.plugin).replace(
+        "pair_style dpd/rot 1.0 1.0 34387\npair_coeff 1 1 25.0 4.5 4.5 0.25 1.0\n"
+        "pair_coeff 1 2 30.0 500 1800 0.25 1.6 exp 3.0\n"
+        "pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0\n", "{pairs}")
+    assert "{pairs}" in base
+    tail = ("fix 1 all nve/sphere\ntimestep 0.0002\nthermo_style custom step pe press\n"
+            "thermo_modify format float %.15g\nthermo 50\n" + dump_positions("final.dump", 100)
+            + "run 100\n")
+    out = {}
+    for name, pairs in (("fused", FUSED), ("overlay", OVERLAY)):
+        proc = run_deck(base.replace("{pairs}", pairs) + tail, tmp_path / name, nprocs=nprocs)
+        out[name] = (read_last_dump(tmp_path / name / "final.dump"),
+                     parse_thermo(proc.stdout)[-1])
+    (xf, tf), (xo, to) = out["fused"], out["overlay"]
+    assert np.abs(xf[:, 1:4] - xo[:, 1:4]).max() < 1e-10
+    assert np.allclose(tf["PotEng"], to["PotEng"], rtol=1e-10)
+    assert np.allclose(tf["Press"], to["Press"], rtol=1e-8)
+
+
+ERRORS = [
+    ("pair_style exp/colloid", "pair_coeff * * 30 3", "missing argument"),
+    ("pair_style exp/colloid 0", "pair_coeff * * 30 3", "cutoff 0 must be > 0"),
+    ("pair_style exp/colloid -1.5", "pair_coeff * * 30 3", "cutoff -1.5 must be > 0"),
+    ("pair_style exp/colloid x", "pair_coeff * * 30 3", "Expected floating point parameter instead of 'x'"),
+    ("pair_style exp/colloid 1.5 2", "pair_coeff * * 30 3", "Unknown pair_style exp/colloid keyword: 2"),
+    ("pair_style exp/colloid 1.5", "pair_coeff * * 30", "missing argument"),
+    ("pair_style exp/colloid 1.5", "pair_coeff * * 30 0", "b 0 must be > 0"),
+    ("pair_style exp/colloid 1.5", "pair_coeff * * 30 -2", "b -2 must be > 0"),
+    ("pair_style exp/colloid 1.5", "pair_coeff * * thirty 3", "instead of 'thirty'"),
+    ("pair_style exp/colloid 1.5", "pair_coeff * * 30 3 0", "cutoff 0 must be > 0"),
+    ("pair_style exp/colloid 1.5", "pair_coeff * * 30 3 1.5 9", "Unknown pair_coeff (exp/colloid) keyword: 9"),
+    ("pair_style exp/colloid 1.5", "pair_coeff 1 1 30 3\npair_coeff 2 2 30 3",
+     "coefficients for types 1 2 are not set"),
+]
+
+
+@pytest.mark.parametrize("case", ERRORS, ids=[f"err{k}" for k in range(len(ERRORS))])
+def test_bad_input_gives_clear_error(build, tmp_path, case):
+    style, coeff, expected = case
+    proc = run_deck(atomic_box(build.plugin, n=50) + f"{style}\n{coeff}\nrun 0\n", tmp_path,
+                    check=False, timeout=60)
+    errors = [l for l in proc.stdout.splitlines() if l.startswith("ERROR")]
+    assert proc.returncode > 0 and proc.returncode not in (-signal.SIGSEGV,)
+    assert errors and expected in errors[0], proc.stdout[-1500:]

@@ -1,0 +1,220 @@
+"""fix mvv/rot: equality with fix nve/sphere at lambda = 1/2, Lees-Edwards shear,
+angular momentum, exact continuation across runs and restarts, input errors."""
+
+import signal
+
+import numpy as np
+import pytest
+
+from dpdrot import block_average, parse_thermo, run_deck
+from decks import MIXTURE_PAIRS, dump_positions, read_last_dump
+from test_pair_dpd_rot import check_angular_momentum
+
+
+def from_data(plugin, data, integrator):
+    return f"""plugin load {plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+read_data {data}
+{MIXTURE_PAIRS}neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all {integrator}
+timestep 0.0002
+thermo 50
+"""
+
+
+def test_lambda_half_is_nve_sphere_bit_for_bit(build, tmp_path, mixture_data):
+    states = {}
+    for name in ("nve/sphere", "mvv/rot", "mvv/rot lambda 0.5 inertia 0.4"):
+        d = tmp_path / name.replace("/", "_").replace(" ", "_")
+        run_deck(from_data(build.plugin, mixture_data, name) + dump_positions("final.dump", 200)
+                 + "run 200\n", d)
+        states[name] = read_last_dump(d / "final.dump")
+    ref = states["nve/sphere"]
+    assert np.abs(ref[:, 7:10]).max() > 0.1    # spins did evolve
+    for name, got in states.items():
+        assert np.array_equal(got, ref), name
+    # and lambda = 0.65 is a different integrator
+    d = tmp_path / "l065"
+    run_deck(from_data(build.plugin, mixture_data, "mvv/rot lambda 0.65")
+             + dump_positions("final.dump", 200) + "run 200\n", d)
+    assert not np.array_equal(read_last_dump(d / "final.dump"), ref)
+
+
+def test_angular_momentum_conserved_lambda_065(build, tmp_path):
+    check_angular_momentum(build, tmp_path, "mvv/rot lambda 0.65")
+
+
+SHEAR_L = 8.0
+RATE = 0.5
+# lambda = 0.65 cools the stiff spin relaxation of this solvent at larger dt
+# (rotational kT 0.95 at dt = 0.005, 0.98 at 0.002 in equilibrium): 0.001 holds 2%
+DT = 0.001
+
+
+def sheared_solvent(plugin, integrator, nprod):
+    n = int(3 * SHEAR_L**3)
+    return f"""plugin load {plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+region box prism 0 {SHEAR_L} 0 {SHEAR_L} 0 {SHEAR_L} 0 0 0
+create_box 1 box
+create_atoms 1 random {n} 5151 NULL
+set type 1 diameter 0.54
+set type 1 mass 1.0
+velocity all create 1.0 4928 loop geom
+# start in the frame temp/deform measures from: u_x = rate (y - ylo)
+velocity all ramp vx 0 {RATE * SHEAR_L} y 0 {SHEAR_L} sum yes
+pair_style dpd/rot 1.0 1.0 34387
+pair_coeff 1 1 25.0 4.5 4.5 0.25
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all {integrator}
+fix 2 all deform 1 xy erate {RATE} remap v
+compute td all temp/deform
+compute w all property/atom omegax omegay omegaz
+variable erot atom 0.4*mass*radius*radius*(c_w[1]^2+c_w[2]^2+(c_w[3]+{RATE / 2})^2)
+compute erot all reduce sum v_erot
+variable trot equal c_erot/(3*count(all))
+thermo_style custom step c_td v_trot
+timestep {DT}
+thermo 100
+run 6000
+compute layers all chunk/atom bin/1d y lower 0.0625 units reduced
+fix prof all ave/chunk 10 100 1000 layers vx file profile.txt
+run {nprod}
+"""
+
+
+def test_lees_edwards_linear_profile_and_temperatures(build, tmp_path):
+    proc = run_deck(sheared_solvent(build.plugin, "mvv/rot lambda 0.65", 20000), tmp_path)
+    th = parse_thermo(proc.stdout)[-1]
+    t_trans = block_average(th["c_td"][1:], 10)
+    t_rot = block_average(th["v_trot"][1:], 10)
+    assert abs(t_trans.mean - 1.0) < 0.02, str(t_trans)
+    # spins follow half the vorticity (-rate/2), with kT about it
+    assert abs(t_rot.mean - 1.0) < 0.02, str(t_rot)
+
+    rows = [l.split() for l in (tmp_path / "profile.txt").read_text().splitlines()
+            if not l.startswith("#")]
+    data = np.array([[float(v) for v in r] for r in rows if len(r) == 4])
+    nbins = int(data[:, 0].max())
+    blocks = data.reshape(-1, nbins, 4)    # one profile per 1000 steps
+    y = blocks[0, :, 1] * SHEAR_L
+    vx = blocks[:, :, 3].mean(axis=0)
+    slope, icept = np.polyfit(y, vx, 1)
+    assert abs(slope - RATE) < 0.02 * RATE, slope
+    # linear everywhere, including the layers at the periodic boundary (no kink)
+    dev = np.abs(vx - (slope * y + icept)).max()
+    assert dev < 0.02 * RATE * SHEAR_L, (dev, vx[:2], vx[-2:])
+
+
+@pytest.mark.parametrize("shear", [True, False], ids=["shear", "noshear"])
+def test_restart_continues_exactly(build, tmp_path, shear):
+    # Neighbor lists rebuilt every step and no atom sorting, so that the force sums
+    # run in the same order in every variant (otherwise the rebuild at a restart
+    # reorders them and chaos amplifies the round-off to ~1e-11 in 100 steps).
+    deck = (sheared_solvent(build.plugin, "mvv/rot lambda 0.65", 100)
+            .split("timestep")[0] + f"timestep {DT}\nthermo 50\n")
+    deck = deck.replace("neigh_modify every 1 delay 0 check yes",
+                        "neigh_modify every 1 delay 0 check no\natom_modify sort 0 0")
+    deform = f"fix 2 all deform 1 xy erate {RATE} remap v\n"
+    if not shear:
+        deck = deck.replace(deform, "").replace("temp/deform", "temp")
+    # one run of 200 steps
+    run_deck(deck + dump_positions("final.dump", 200) + "run 200\n", tmp_path / "ref")
+    ref = read_last_dump(tmp_path / "ref" / "final.dump")
+    # 100 steps, a restart, and a new process for the other 100
+    run_deck(deck + "run 100\nwrite_restart half.restart\n", tmp_path / "a")
+    cont = f"""plugin load {build.plugin}
+read_restart {tmp_path / 'a' / 'half.restart'}
+comm_modify vel yes
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check no
+atom_modify sort 0 0
+fix 1 all mvv/rot lambda 0.65
+{deform if shear else ""}timestep {DT}
+thermo 50
+""" + dump_positions("final.dump", 100) + "run 100\n"
+    run_deck(cont, tmp_path / "b")
+    # and two runs in one process
+    run_deck(deck + "run 100\n" + dump_positions("final.dump", 100) + "run 100\n",
+             tmp_path / "c")
+    for variant in ("b", "c"):
+        got = read_last_dump(tmp_path / variant / "final.dump")
+        assert np.array_equal(got[:, 0], ref[:, 0])
+        if not shear:
+            assert np.array_equal(got, ref), variant    # bit for bit
+            continue
+        # Under shear fix deform recomputes the tilt from the new run's start, which
+        # can differ in the last bit; positions still agree to 1e-12, velocities and
+        # spins to 1e-12 of their thermal scale (sqrt(kT/m), sqrt(kT/I) ~ 6).
+        assert np.abs(got[:, 1:4] - ref[:, 1:4]).max() < 1e-12, variant
+        for cols in (slice(4, 7), slice(7, 10)):
+            scale = np.sqrt((ref[:, cols] ** 2).mean())
+            assert np.abs(got[:, cols] - ref[:, cols]).max() < 1e-11 * scale, variant
+
+
+def test_no_shear_friction_skips_spins(build, tmp_path):
+    # gammaS = 0 everywhere: the fix does no rotational work, so initial spins persist
+    deck = f"""plugin load {build.plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+region box block 0 5 0 5 0 5
+create_box 1 box
+create_atoms 1 random 375 1 NULL
+set type 1 diameter 0.0
+set type 1 mass 1.0
+velocity all create 1.0 4928 loop geom
+pair_style dpd/rot 1.0 1.0 7
+pair_coeff 1 1 25.0 4.5 0.0 1.0
+fix 1 all mvv/rot lambda 0.65
+timestep 0.01
+run 100
+"""
+    # point particles (radius 0) are fine when no torque can act
+    run_deck(deck, tmp_path)
+
+
+ERRORS = [
+    ("atomic", "fix 1 all mvv/rot", "requires atom_style sphere"),
+    ("sphere", "fix 1 all mvv/rot lambda 0", "lambda 0 must be in (0, 1]"),
+    ("sphere", "fix 1 all mvv/rot lambda 1.5", "lambda 1.5 must be in (0, 1]"),
+    ("sphere", "fix 1 all mvv/rot lambda", "missing argument"),
+    ("sphere", "fix 1 all mvv/rot lambda half", "instead of 'half'"),
+    ("sphere", "fix 1 all mvv/rot inertia 0", "inertia factor 0 must be > 0"),
+    ("sphere", "fix 1 all mvv/rot inertia -0.4", "inertia factor -0.4 must be > 0"),
+    ("sphere", "fix 1 all mvv/rot spin on", "Unknown fix mvv/rot keyword: spin"),
+    ("sphere_r0", "fix 1 all mvv/rot", "needs a positive radius for atom"),
+]
+
+
+@pytest.mark.parametrize("case", ERRORS, ids=[f"err{k}" for k in range(len(ERRORS))])
+def test_bad_input_gives_clear_error(build, tmp_path, case):
+    style, fix, expected = case
+    atom_style = "atomic" if style == "atomic" else "sphere"
+    mass = "mass * 1.0" if style == "atomic" else "set group all mass 1.0"
+    diameter = "set group all diameter 0.0" if style == "sphere_r0" else ""
+    pair = ("pair_style dpd 1.0 1.0 1\npair_coeff * * 25 4.5" if style == "atomic"
+            else "pair_style dpd/rot 1.0 1.0 1\npair_coeff * * 25 4.5 4.5 0.25")
+    deck = f"""plugin load {build.plugin}
+units lj
+atom_style {atom_style}
+comm_modify vel yes
+region box block 0 4 0 4 0 4
+create_box 1 box
+create_atoms 1 random 100 1 NULL
+{mass}
+{diameter}
+{pair}
+{fix}
+run 0
+"""
+    proc = run_deck(deck, tmp_path, check=False, timeout=60)
+    errors = [l for l in proc.stdout.splitlines() if l.startswith("ERROR")]
+    assert proc.returncode > 0 and proc.returncode != -signal.SIGSEGV
+    assert errors and expected in errors[0], proc.stdout[-1500:]
