@@ -6,7 +6,7 @@ import signal
 import numpy as np
 import pytest
 
-from dpdrot import parse_thermo, run_deck
+from dpdrot import parse_thermo, read_pair_table, run_deck
 from decks import dump_positions, mixture, read_last_dump
 
 A, B, RC = 30.0, 3.0, 1.6
@@ -34,8 +34,7 @@ pair_coeff * * {A} {B}
 pair_write 1 2 2001 r 1e-6 {RC} table.txt EXP
 """
     run_deck(deck, tmp_path)
-    data = np.loadtxt(tmp_path / "table.txt", skiprows=5)
-    r, e, f = data[:, 1], data[:, 2], data[:, 3]
+    r, e, f = read_pair_table(tmp_path / "table.txt", "EXP")
     expect_f = A / (1 - np.exp(-B)) * (np.exp(-B * r / RC) - np.exp(-B))
     assert np.allclose(f, expect_f, rtol=1e-12, atol=1e-12)
     # central differences of the energy on the uniform grid

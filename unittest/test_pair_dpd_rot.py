@@ -4,7 +4,7 @@ reduction to stock LAMMPS styles, decomposition independence, restarts."""
 import numpy as np
 import pytest
 
-from dpdrot import block_average, parse_thermo, run_deck
+from dpdrot import block_average, parse_thermo, read_pair_table, run_deck
 from decks import MIXTURE_PAIRS, dump_positions, mixture, read_last_dump, solvent_box
 
 SOLVENT = "pair_style dpd/rot 1.0 1.0 34387\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
@@ -247,9 +247,7 @@ run 0
 def test_pair_write_gives_conservative_force(build, tmp_path):
     deck = mixture(build.plugin) + "pair_write 1 2 200 r 0.01 1.6 table.txt CS\n"
     run_deck(deck, tmp_path)
-    rows = [l.split() for l in (tmp_path / "table.txt").read_text().splitlines()]
-    data = np.array([[float(v) for v in r] for r in rows if len(r) == 4 and r[0].isdigit()])
-    r, e, f = data[:, 1], data[:, 2], data[:, 3]
+    r, e, f = read_pair_table(tmp_path / "table.txt", "CS")
     a, b, rc = 30.0, 3.0, 1.6
     expect = a / (1 - np.exp(-b)) * (np.exp(-b * r / rc) - np.exp(-b))
     assert np.allclose(f, expect, rtol=1e-10, atol=1e-12)

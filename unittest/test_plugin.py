@@ -2,7 +2,9 @@
 
 from dpdrot import run_deck
 
-STYLES = ["pair style plugin dpd/rot", "pair style plugin dpd/rot/omp"]
+STYLES = ["pair style plugin dpd/rot", "pair style plugin dpd/rot/omp",
+          "pair style plugin exp/colloid", "pair style plugin exp/colloid/omp",
+          "fix style plugin mvv/rot"]
 
 
 def test_plugin_load_and_list(build, tmp_path):

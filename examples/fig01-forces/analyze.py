@@ -11,6 +11,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 import matplotlib  # noqa: E402
 
+from dpdrot import read_pair_table  # noqa: E402
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -39,8 +41,7 @@ def main(run_dir=".", mode="quick", potential="suspension_provisional.lmp"):
     for name, key, label in (("ss", (1, 1), "solvent-solvent (linear)"),
                              ("cs", (1, 2), "colloid-solvent (exponential)"),
                              ("cc", (2, 2), "colloid-colloid (exponential)")):
-        data = np.loadtxt(run / f"forces_{name}.table", skiprows=5)
-        r, f = data[:, 1], data[:, 3]
+        r, _, f = read_pair_table(run / f"forces_{name}.table", name.upper())
         a, rc, b = coeffs[key]
         x = r / rc
         law = (1 - x) if b is None else (np.exp(-b * x) - np.exp(-b)) / (1 - np.exp(-b))

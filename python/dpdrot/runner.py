@@ -132,3 +132,22 @@ def read_dump_box(path):
         lines = [fh.readline() for _ in range(9)]
     k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: BOX BOUNDS"))
     return np.array([float(b.split()[1]) - float(b.split()[0]) for b in lines[k + 1:k + 4]])
+
+
+def read_pair_table(path, keyword=None):
+    """(r, energy, force) of a pair_write table; the last section, or the one named keyword
+    (pair_write appends to an existing file)."""
+    sections, current, name = {}, None, None
+    for line in Path(path).read_text().splitlines():
+        parts = line.split()
+        if not parts or line.startswith("#"):
+            continue
+        if len(parts) == 1 and not parts[0][0].isdigit():
+            name, current = parts[0], []
+            sections[name] = current
+        elif len(parts) == 4 and current is not None:
+            current.append([float(p) for p in parts[1:]])
+    if not sections:
+        raise ValueError(f"no pair_write table in {path}")
+    data = np.array(sections[keyword if keyword else name])
+    return data[:, 0], data[:, 1], data[:, 2]
