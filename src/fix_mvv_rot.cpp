@@ -32,6 +32,22 @@ using namespace FixConst;
 
 static constexpr int NSTORE = 6;    // F (3) and T (3)
 
+namespace {
+// v += c f, component by component (the same arithmetic as fix nve/sphere)
+inline void kick(double *v, double c, const double *f)
+{
+  v[0] += c * f[0];
+  v[1] += c * f[1];
+  v[2] += c * f[2];
+}
+inline void copy3(double *dst, const double *src)
+{
+  dst[0] = src[0];
+  dst[1] = src[1];
+  dst[2] = src[2];
+}
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 FixMVVRot::FixMVVRot(LAMMPS *lmp, int narg, char **arg) :
@@ -157,14 +173,8 @@ void FixMVVRot::initial_integrate(int /*vflag*/)
   if (use_stored) {
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & groupbit) {
-        f[i][0] = fstore[i][0];
-        f[i][1] = fstore[i][1];
-        f[i][2] = fstore[i][2];
-        if (rotate) {
-          torque[i][0] = fstore[i][3];
-          torque[i][1] = fstore[i][4];
-          torque[i][2] = fstore[i][5];
-        }
+        copy3(f[i], fstore[i]);
+        if (rotate) copy3(torque[i], fstore[i] + 3);
       }
     use_stored = false;
   }
@@ -180,22 +190,12 @@ void FixMVVRot::initial_integrate(int /*vflag*/)
       x[i][d] += dtv * vhalf;
       v[i][d] += dtlm * f[i][d];
     }
-    if (rotate) {
-      const double rr = radius[i] * radius[i] * rmass[i];
-      const double dtlirot = dtlrotate / rr;
-      omega[i][0] += dtlirot * torque[i][0];
-      omega[i][1] += dtlirot * torque[i][1];
-      omega[i][2] += dtlirot * torque[i][2];
-    }
     // keep F and T of this step: the correction (1/2 - lambda) dt F/m is applied
     // in final_integrate, on whatever velocity the atom carries by then
-    fstore[i][0] = f[i][0];
-    fstore[i][1] = f[i][1];
-    fstore[i][2] = f[i][2];
+    copy3(fstore[i], f[i]);
     if (rotate) {
-      fstore[i][3] = torque[i][0];
-      fstore[i][4] = torque[i][1];
-      fstore[i][5] = torque[i][2];
+      kick(omega[i], dtlrotate / (radius[i] * radius[i] * rmass[i]), torque[i]);
+      copy3(fstore[i] + 3, torque[i]);
     }
   }
 }
@@ -222,34 +222,14 @@ void FixMVVRot::final_integrate()
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    if (correct) {
-      const double dtcm = dtc / rmass[i];
-      v[i][0] += dtcm * fstore[i][0];
-      v[i][1] += dtcm * fstore[i][1];
-      v[i][2] += dtcm * fstore[i][2];
-    }
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
-    v[i][2] += dtfm * f[i][2];
-    fstore[i][0] = f[i][0];
-    fstore[i][1] = f[i][1];
-    fstore[i][2] = f[i][2];
+    if (correct) kick(v[i], dtc / rmass[i], fstore[i]);
+    kick(v[i], dtf / rmass[i], f[i]);
+    copy3(fstore[i], f[i]);
     if (rotate) {
       const double rr = radius[i] * radius[i] * rmass[i];
-      if (correct) {
-        const double dtcirot = dtcrotate / rr;
-        omega[i][0] += dtcirot * fstore[i][3];
-        omega[i][1] += dtcirot * fstore[i][4];
-        omega[i][2] += dtcirot * fstore[i][5];
-      }
-      const double dtirotate = dtfrotate / rr;
-      omega[i][0] += dtirotate * torque[i][0];
-      omega[i][1] += dtirotate * torque[i][1];
-      omega[i][2] += dtirotate * torque[i][2];
-      fstore[i][3] = torque[i][0];
-      fstore[i][4] = torque[i][1];
-      fstore[i][5] = torque[i][2];
+      if (correct) kick(omega[i], dtcrotate / rr, fstore[i] + 3);
+      kick(omega[i], dtfrotate / rr, torque[i]);
+      copy3(fstore[i] + 3, torque[i]);
     }
     check_finite(i);
   }

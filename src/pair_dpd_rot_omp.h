@@ -14,11 +14,11 @@ PairStyle(dpd/rot/omp,PairDPDRotOMP);
 #define LMP_PAIR_DPD_ROT_OMP_H
 
 #include "pair_dpd_rot.h"
-#include "thr_omp.h"
+#include "dpdrot_thr_omp.h"
 
 namespace LAMMPS_NS {
 
-class PairDPDRotOMP : public PairDPDRot, public ThrOMP {
+class PairDPDRotOMP : public PairDPDRot, public DPDRotThrOMP {
  public:
   PairDPDRotOMP(class LAMMPS *);
   void compute(int, int) override;

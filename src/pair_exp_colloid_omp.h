@@ -12,11 +12,11 @@ PairStyle(exp/colloid/omp,PairExpColloidOMP);
 #define LMP_PAIR_EXP_COLLOID_OMP_H
 
 #include "pair_exp_colloid.h"
-#include "thr_omp.h"
+#include "dpdrot_thr_omp.h"
 
 namespace LAMMPS_NS {
 
-class PairExpColloidOMP : public PairExpColloid, public ThrOMP {
+class PairExpColloidOMP : public PairExpColloid, public DPDRotThrOMP {
  public:
   PairExpColloidOMP(class LAMMPS *);
   void compute(int, int) override;

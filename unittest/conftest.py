@@ -9,7 +9,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
 
 from dpdrot import Build, run_deck  # noqa: E402
-from decks import mixture  # noqa: E402
+from dpdrot.decks import mixture  # noqa: E402
 
 
 @pytest.fixture(scope="session")

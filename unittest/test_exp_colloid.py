@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from dpdrot import parse_thermo, read_pair_table, run_deck
-from decks import dump_positions, mixture, read_last_dump
+from dpdrot.decks import dump_positions, mixture, read_last_dump
 
 A, B, RC = 30.0, 3.0, 1.6
 
@@ -134,3 +134,27 @@ def test_bad_input_gives_clear_error(build, tmp_path, case):
     errors = [l for l in proc.stdout.splitlines() if l.startswith("ERROR")]
     assert proc.returncode > 0 and proc.returncode not in (-signal.SIGSEGV,)
     assert errors and expected in errors[0], proc.stdout[-1500:]
+
+
+def test_omp_and_fix_adapt(build, tmp_path):
+    deck = atomic_box(build.plugin) + f"""pair_style exp/colloid {RC}
+pair_coeff * * {A} {B}
+fix 1 all nve
+timestep 0.0025
+thermo_style custom step pe press
+thermo_modify format float %.15g
+""" + dump_positions("final.dump", 200).replace("omegax omegay omegaz", "") + "run 200\n"
+    run_deck(deck, tmp_path / "serial")
+    run_deck(deck, tmp_path / "omp", args=["-sf", "omp", "-pk", "omp", "2"])
+    a = read_last_dump(tmp_path / "serial" / "final.dump")
+    b = read_last_dump(tmp_path / "omp" / "final.dump")
+    assert np.abs(a - b).max() < 1e-10
+    adapt = atomic_box(build.plugin) + f"""pair_style exp/colloid {RC}
+pair_coeff * * {A} {B}
+variable half equal {A / 2}
+run 0
+fix ad all adapt 1 pair exp/colloid a * * v_half
+run 0
+"""
+    runs = parse_thermo(run_deck(adapt, tmp_path / "adapt").stdout)
+    assert runs[-1]["E_pair"][0] == pytest.approx(runs[0]["E_pair"][0] / 2, rel=1e-12)

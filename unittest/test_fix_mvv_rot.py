@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from dpdrot import block_average, parse_thermo, run_deck
-from decks import MIXTURE_PAIRS, dump_positions, read_last_dump
+from dpdrot.decks import MIXTURE_PAIRS, dump_positions, read_last_dump
 from test_pair_dpd_rot import check_angular_momentum
 
 

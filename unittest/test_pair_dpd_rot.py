@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from dpdrot import block_average, parse_thermo, read_pair_table, run_deck
-from decks import MIXTURE_PAIRS, dump_positions, mixture, read_last_dump, solvent_box
+from dpdrot.decks import (GROUP_TEMPERATURES, MIXTURE_PAIRS, dump_positions, mixture,
+                          read_last_dump, solvent_box)
 
 SOLVENT = "pair_style dpd/rot 1.0 1.0 34387\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
 
@@ -112,13 +113,7 @@ def test_equilibrium_temperature_colloid_mixture(build, tmp_path):
     # subgroup temperatures count 3 dof per particle (momentum is conserved only in total)
     deck = mixture(build.plugin, L=7.0, ncol=26) + """
 fix 1 all nve/sphere
-compute ts sol temp
-compute_modify ts extra/dof 0
-compute rs sol temp/sphere dof rotate
-compute tc col temp
-compute_modify tc extra/dof 0
-compute rc col temp/sphere dof rotate
-timestep 0.0001
+""" + GROUP_TEMPERATURES + """timestep 0.0001
 thermo 1000
 run 5000
 thermo_style custom step c_ts c_rs c_tc c_rc
@@ -252,3 +247,24 @@ def test_pair_write_gives_conservative_force(build, tmp_path):
     expect = a / (1 - np.exp(-b)) * (np.exp(-b * r / rc) - np.exp(-b))
     assert np.allclose(f, expect, rtol=1e-10, atol=1e-12)
     assert np.allclose(-np.gradient(e, r)[2:-2], f[2:-2], rtol=1e-3, atol=1e-3 * a)
+
+
+@pytest.mark.parametrize("param", ["a", "gammaS"])
+def test_fix_adapt_changes_coefficients(build, tmp_path, param):
+    # fix adapt reaches the coefficients through extract() and reinit() rebuilds the
+    # precomputed kernel tables: a -> 0 removes the energy, gammaS -> 0 the torques
+    deck = mixture(build.plugin) + f"""variable zero equal 0.0
+compute tq all property/atom tqx tqy tqz
+compute tqmax all reduce max c_tq[1] c_tq[2] c_tq[3]
+thermo_style custom step pe c_tqmax[1]
+run 0
+fix ad all adapt 1 pair dpd/rot {param} * * v_zero
+run 0
+"""
+    runs = parse_thermo(run_deck(deck, tmp_path).stdout)
+    before, after = runs[0], runs[-1]
+    assert before["PotEng"][0] > 0.0 and before["c_tqmax[1]"][0] > 0.0
+    if param == "a":
+        assert after["PotEng"][0] == 0.0 and after["c_tqmax[1]"][0] > 0.0
+    else:
+        assert after["PotEng"][0] == before["PotEng"][0] and after["c_tqmax[1]"][0] == 0.0

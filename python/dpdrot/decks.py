@@ -1,4 +1,4 @@
-"""Small LAMMPS decks shared by the tests."""
+"""Small LAMMPS decks shared by the tests and benchmarks."""
 
 HEADER = """plugin load {plugin}
 units lj
@@ -57,4 +57,15 @@ velocity all create 1.0 4928 loop geom
 group sol type 1
 group col type 2
 {MIXTURE_PAIRS}delete_atoms overlap 0.9 sol col
+"""
+
+
+# translational and rotational temperatures of the solvent (sol) and colloid (col)
+# groups; a subgroup's momentum is not conserved, so it keeps all 3 dof per particle
+GROUP_TEMPERATURES = """compute ts sol temp
+compute_modify ts extra/dof 0
+compute rs sol temp/sphere dof rotate
+compute tc col temp
+compute_modify tc extra/dof 0
+compute rc col temp/sphere dof rotate
 """
