@@ -67,8 +67,12 @@ class PairDPDRot : public Pair {
   std::vector<DPDRot::PairCoeffs> coeffs;
   std::vector<int> kinds;
 
+  bool box_checked;
+
   void allocate();
   void coeffs_to_kernel(int i, int j);
+  void check_periodic_images();
+  void check_finite_forces() const;
 };
 
 }    // namespace LAMMPS_NS

@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "force.h"
 #include "neigh_list.h"
 #include "suffix.h"
@@ -23,6 +24,7 @@ PairDPDRotOMP::PairDPDRotOMP(LAMMPS *lmp) : PairDPDRot(lmp), DPDRotThrOMP(lmp)
 
 void PairDPDRotOMP::compute(int eflag, int vflag)
 {
+  if (!box_checked || domain->box_change) check_periodic_images();
   ev_init(eflag, vflag);
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
@@ -34,6 +36,7 @@ void PairDPDRotOMP::compute(int eflag, int vflag)
     };
     eval_dispatch(ifrom, ito, thr->get_f(), thr->get_torque(), tally);
   });
+  check_finite_forces();
 }
 
 /* ---------------------------------------------------------------------- */

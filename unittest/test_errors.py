@@ -1,5 +1,8 @@
-"""Malformed or contradictory input ends in a LAMMPS ERROR that names the problem,
-never a crash, hang or silent NaN."""
+"""Malformed or contradictory input, across every command of the package, ends in a
+LAMMPS ERROR that names the problem: never a crash, a hang, or success.
+
+Each case is (id, deck body, text the first ERROR line must contain). The body
+follows a common preamble (plugin load, units lj) and is followed by "run 0"."""
 
 import signal
 
@@ -7,86 +10,152 @@ import pytest
 
 from dpdrot import run_deck
 
-BOX = """units lj
-atom_style {style}
+
+def box(style="sphere", comm="comm_modify vel yes", L=4, extra=""):
+    mass = "mass * 1.0" if style == "atomic" else ""
+    return f"""atom_style {style}
 {comm}
-region box block 0 4 0 4 0 4
+region box block 0 {L} 0 {L} 0 {L}
 create_box 2 box
 create_atoms 1 random 100 1 NULL
 create_atoms 2 random 2 2 NULL
 {mass}
+{extra}
 """
 
-GOOD_STYLE = "pair_style dpd/rot 1.0 1.0 1"
-GOOD_COEFFS = "pair_coeff * * 25 4.5 4.5 0.25"
 
-# (name, atom style, comm line, pair_style, pair_coeff lines, expected text in ERROR)
+SPHERE = box()
+ROT = "pair_style dpd/rot 1.0 1.0 1\n"
+ROT_COEFF = "pair_coeff * * 25 4.5 4.5 0.25\n"
+EXP = "pair_style exp/colloid 1.5\n"
+EXP_COEFF = "pair_coeff * * 30 3\n"
+ROT_OK = SPHERE + ROT + ROT_COEFF
+
 CASES = [
-    ("style_missing_args", "sphere", "comm_modify vel yes", "pair_style dpd/rot 1.0 1.0",
-     GOOD_COEFFS, "Illegal pair_style dpd/rot command: missing argument"),
-    ("style_bad_temperature", "sphere", "comm_modify vel yes", "pair_style dpd/rot hot 1.0 1",
-     GOOD_COEFFS, "Expected floating point parameter instead of 'hot'"),
-    ("style_negative_temperature", "sphere", "comm_modify vel yes",
-     "pair_style dpd/rot -1.0 1.0 1", GOOD_COEFFS, "temperature -1.0 must be >= 0"),
-    ("style_zero_cutoff", "sphere", "comm_modify vel yes", "pair_style dpd/rot 1.0 0.0 1",
-     GOOD_COEFFS, "cutoff 0.0 must be > 0"),
-    ("style_bad_seed", "sphere", "comm_modify vel yes", "pair_style dpd/rot 1.0 1.0 0",
-     GOOD_COEFFS, "seed 0 must be a positive integer"),
-    ("style_float_seed", "sphere", "comm_modify vel yes", "pair_style dpd/rot 1.0 1.0 1.5",
-     GOOD_COEFFS, "Expected integer parameter instead of '1.5'"),
-    ("style_unknown_keyword", "sphere", "comm_modify vel yes",
-     "pair_style dpd/rot 1.0 1.0 1 colour blue", GOOD_COEFFS,
+    # --- pair_style dpd/rot
+    ("rot_style_missing_args", SPHERE + "pair_style dpd/rot 1.0 1.0\n" + ROT_COEFF,
+     "Illegal pair_style dpd/rot command: missing argument"),
+    ("rot_style_bad_temperature", SPHERE + "pair_style dpd/rot hot 1.0 1\n" + ROT_COEFF,
+     "Expected floating point parameter instead of 'hot'"),
+    ("rot_style_negative_temperature", SPHERE + "pair_style dpd/rot -1.0 1.0 1\n" + ROT_COEFF,
+     "temperature -1.0 must be >= 0"),
+    ("rot_style_zero_cutoff", SPHERE + "pair_style dpd/rot 1.0 0.0 1\n" + ROT_COEFF,
+     "cutoff 0.0 must be > 0"),
+    ("rot_style_zero_seed", SPHERE + "pair_style dpd/rot 1.0 1.0 0\n" + ROT_COEFF,
+     "seed 0 must be a positive integer"),
+    ("rot_style_negative_seed", SPHERE + "pair_style dpd/rot 1.0 1.0 -5\n" + ROT_COEFF,
+     "seed -5 must be a positive integer"),
+    ("rot_style_float_seed", SPHERE + "pair_style dpd/rot 1.0 1.0 1.5\n" + ROT_COEFF,
+     "Expected integer parameter instead of '1.5'"),
+    ("rot_style_unknown_keyword", SPHERE + "pair_style dpd/rot 1.0 1.0 1 colour blue\n" + ROT_COEFF,
      "Unknown pair_style dpd/rot keyword: colour"),
-    ("style_bad_noise", "sphere", "comm_modify vel yes",
-     "pair_style dpd/rot 1.0 1.0 1 noise pink", GOOD_COEFFS, "noise kind pink"),
-    ("style_noise_missing", "sphere", "comm_modify vel yes",
-     "pair_style dpd/rot 1.0 1.0 1 noise", GOOD_COEFFS, "missing argument"),
-    ("coeff_missing_args", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 4.5 4.5", "Illegal pair_coeff (dpd/rot) command: missing argument"),
-    ("coeff_non_numeric", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 lots 4.5 0.25", "Expected floating point parameter instead of 'lots'"),
-    ("coeff_negative_gammaC", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 -4.5 4.5 0.25", "gammaC -4.5 must be >= 0"),
-    ("coeff_negative_gammaS", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 4.5 -1 0.25", "gammaS -1 must be >= 0"),
-    ("coeff_zero_s", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 4.5 4.5 0", "envelope exponent s 0 must be > 0"),
-    ("coeff_negative_s", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 4.5 4.5 -0.25", "envelope exponent s -0.25 must be > 0"),
-    ("coeff_zero_cutoff", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 4.5 4.5 0.25 0", "cutoff 0 must be > 0"),
-    ("coeff_zero_b", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 4.5 4.5 0.25 1.0 exp 0", "exp b 0 must be > 0"),
-    ("coeff_missing_b", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 4.5 4.5 0.25 1.0 exp", "missing argument"),
-    ("coeff_unknown_keyword", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 4.5 4.5 0.25 gauss 2", "Expected floating point parameter instead of 'gauss'"),
-    ("coeff_unknown_keyword_after_cut", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff * * 25 4.5 4.5 0.25 1.0 lin 2", "Unknown pair_coeff (dpd/rot) keyword: lin"),
-    ("coeff_bad_type", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff 1 3 25 4.5 4.5 0.25", "Numeric index 3 is out of bounds"),
-    ("coeff_not_set", "sphere", "comm_modify vel yes", GOOD_STYLE,
-     "pair_coeff 1 1 25 4.5 4.5 0.25\npair_coeff 2 2 25 4.5 4.5 0.25",
-     "coefficients for types 1 2 are not set"),
-    ("wrong_atom_style", "atomic", "comm_modify vel yes", GOOD_STYLE, GOOD_COEFFS,
+    ("rot_style_bad_noise", SPHERE + "pair_style dpd/rot 1.0 1.0 1 noise pink\n" + ROT_COEFF,
+     "noise kind pink"),
+    ("rot_style_noise_missing", SPHERE + "pair_style dpd/rot 1.0 1.0 1 noise\n" + ROT_COEFF,
+     "missing argument"),
+    ("rot_coeff_missing_args", SPHERE + ROT + "pair_coeff * * 25 4.5 4.5\n",
+     "Illegal pair_coeff (dpd/rot) command: missing argument"),
+    ("rot_coeff_non_numeric", SPHERE + ROT + "pair_coeff * * 25 lots 4.5 0.25\n",
+     "Expected floating point parameter instead of 'lots'"),
+    ("rot_coeff_negative_gammaC", SPHERE + ROT + "pair_coeff * * 25 -4.5 4.5 0.25\n",
+     "gammaC -4.5 must be >= 0"),
+    ("rot_coeff_negative_gammaS", SPHERE + ROT + "pair_coeff * * 25 4.5 -1 0.25\n",
+     "gammaS -1 must be >= 0"),
+    ("rot_coeff_zero_s", SPHERE + ROT + "pair_coeff * * 25 4.5 4.5 0\n",
+     "envelope exponent s 0 must be > 0"),
+    ("rot_coeff_negative_s", SPHERE + ROT + "pair_coeff * * 25 4.5 4.5 -0.25\n",
+     "envelope exponent s -0.25 must be > 0"),
+    ("rot_coeff_zero_cutoff", SPHERE + ROT + "pair_coeff * * 25 4.5 4.5 0.25 0\n",
+     "cutoff 0 must be > 0"),
+    ("rot_coeff_zero_b", SPHERE + ROT + "pair_coeff * * 25 4.5 4.5 0.25 1.0 exp 0\n",
+     "exp b 0 must be > 0"),
+    ("rot_coeff_missing_b", SPHERE + ROT + "pair_coeff * * 25 4.5 4.5 0.25 1.0 exp\n",
+     "missing argument"),
+    ("rot_coeff_word_for_cutoff", SPHERE + ROT + "pair_coeff * * 25 4.5 4.5 0.25 gauss 2\n",
+     "Expected floating point parameter instead of 'gauss'"),
+    ("rot_coeff_unknown_keyword", SPHERE + ROT + "pair_coeff * * 25 4.5 4.5 0.25 1.0 lin 2\n",
+     "Unknown pair_coeff (dpd/rot) keyword: lin"),
+    ("rot_coeff_bad_type", SPHERE + ROT + "pair_coeff 1 3 25 4.5 4.5 0.25\n",
+     "Numeric index 3 is out of bounds"),
+    ("rot_coeff_not_set", SPHERE + ROT + "pair_coeff 1 1 25 4.5 4.5 0.25\n"
+     "pair_coeff 2 2 25 4.5 4.5 0.25\n", "coefficients for types 1 2 are not set"),
+    ("rot_wrong_atom_style", box("atomic") + ROT + ROT_COEFF,
      "requires per-atom radius, omega and torque"),
-    ("no_ghost_velocity", "sphere", "", GOOD_STYLE, GOOD_COEFFS,
+    ("rot_no_ghost_velocity", box(comm="") + ROT + ROT_COEFF,
      "requires ghost atoms store velocity"),
-    ("special_bonds_fraction", "sphere", "comm_modify vel yes\nspecial_bonds lj 0.0 0.5 1.0",
-     GOOD_STYLE, GOOD_COEFFS, "special_bonds lj factors of 0 or 1 only"),
+    ("rot_special_bonds_fraction", box(comm="comm_modify vel yes\nspecial_bonds lj 0.0 0.5 1.0")
+     + ROT + ROT_COEFF, "special_bonds lj factors of 0 or 1 only"),
+    ("rot_box_narrower_than_two_cutoffs", box(L=1.5) + ROT + ROT_COEFF,
+     "needs periodic box widths of at least twice the cutoff"),
+    ("rot_read_restart_without_plugin", None, "Unrecognized pair style 'dpd/rot'"),
+    # --- pair_style exp/colloid
+    ("exp_style_missing_cutoff", SPHERE + "pair_style exp/colloid\n" + EXP_COEFF,
+     "missing argument"),
+    ("exp_style_zero_cutoff", SPHERE + "pair_style exp/colloid 0\n" + EXP_COEFF,
+     "cutoff 0 must be > 0"),
+    ("exp_style_negative_cutoff", SPHERE + "pair_style exp/colloid -1.5\n" + EXP_COEFF,
+     "cutoff -1.5 must be > 0"),
+    ("exp_style_non_numeric", SPHERE + "pair_style exp/colloid x\n" + EXP_COEFF,
+     "Expected floating point parameter instead of 'x'"),
+    ("exp_style_extra_word", SPHERE + "pair_style exp/colloid 1.5 2\n" + EXP_COEFF,
+     "Unknown pair_style exp/colloid keyword: 2"),
+    ("exp_coeff_missing_b", SPHERE + EXP + "pair_coeff * * 30\n", "missing argument"),
+    ("exp_coeff_zero_b", SPHERE + EXP + "pair_coeff * * 30 0\n", "b 0 must be > 0"),
+    ("exp_coeff_negative_b", SPHERE + EXP + "pair_coeff * * 30 -2\n", "b -2 must be > 0"),
+    ("exp_coeff_non_numeric_a", SPHERE + EXP + "pair_coeff * * thirty 3\n",
+     "instead of 'thirty'"),
+    ("exp_coeff_zero_cutoff", SPHERE + EXP + "pair_coeff * * 30 3 0\n", "cutoff 0 must be > 0"),
+    ("exp_coeff_extra_word", SPHERE + EXP + "pair_coeff * * 30 3 1.5 9\n",
+     "Unknown pair_coeff (exp/colloid) keyword: 9"),
+    ("exp_coeff_not_set", SPHERE + EXP + "pair_coeff 1 1 30 3\npair_coeff 2 2 30 3\n",
+     "coefficients for types 1 2 are not set"),
+    # --- fix mvv/rot
+    ("mvv_wrong_atom_style", box("atomic") + "pair_style dpd 1.0 1.0 1\npair_coeff * * 25 4.5\n"
+     "fix 1 all mvv/rot\n", "requires atom_style sphere"),
+    ("mvv_lambda_zero", ROT_OK + "fix 1 all mvv/rot lambda 0\n", "lambda 0 must be in (0, 1]"),
+    ("mvv_lambda_too_big", ROT_OK + "fix 1 all mvv/rot lambda 1.5\n",
+     "lambda 1.5 must be in (0, 1]"),
+    ("mvv_lambda_missing", ROT_OK + "fix 1 all mvv/rot lambda\n", "missing argument"),
+    ("mvv_lambda_word", ROT_OK + "fix 1 all mvv/rot lambda half\n", "instead of 'half'"),
+    ("mvv_inertia_zero", ROT_OK + "fix 1 all mvv/rot inertia 0\n",
+     "inertia factor 0 must be > 0"),
+    ("mvv_inertia_negative", ROT_OK + "fix 1 all mvv/rot inertia -0.4\n",
+     "inertia factor -0.4 must be > 0"),
+    ("mvv_unknown_keyword", ROT_OK + "fix 1 all mvv/rot spin on\n",
+     "Unknown fix mvv/rot keyword: spin"),
+    ("mvv_zero_radius_with_torques", box(extra="set group all diameter 0.0") + ROT + ROT_COEFF
+     + "fix 1 all mvv/rot\n", "needs a positive radius for atom"),
+    ("mvv_lambda_negative", ROT_OK + "fix 1 all mvv/rot lambda -0.65\n",
+     "lambda -0.65 must be in (0, 1]"),
+    ("mvv_group_missing", ROT_OK + "fix 1 colloids mvv/rot\n", "Could not find fix group ID"),
 ]
+
+
+def restart_without_plugin_deck(build, tmp_path):
+    """A restart written with dpd/rot, read by a LAMMPS that did not load the plugin."""
+    run_deck(f"plugin load {build.plugin}\nunits lj\n" + ROT_OK
+             + "run 0\nwrite_restart state.restart\n", tmp_path / "write")
+    return f"read_restart {tmp_path / 'write' / 'state.restart'}\n"
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
 def test_bad_input_gives_clear_error(build, tmp_path, case):
-    name, style, comm, pair_style, pair_coeff, expected = case
-    deck = (f"plugin load {build.plugin}\n" + BOX.format(style=style, comm=comm,
-                                                           mass="mass * 1.0" if style == "atomic" else "")
-            + f"{pair_style}\n{pair_coeff}\nrun 0\n")
-    proc = run_deck(deck, tmp_path, check=False, timeout=60)
+    name, body, expected = case
+    if body is None:
+        deck = "units lj\n" + restart_without_plugin_deck(build, tmp_path)
+    else:
+        deck = f"plugin load {build.plugin}\nunits lj\n" + body
+    proc = run_deck(deck + "run 0\n", tmp_path / "run", check=False, timeout=60)
     errors = [l for l in proc.stdout.splitlines() if l.startswith("ERROR")]
     # an error exit, not a signal (crash) and not success
-    assert proc.returncode not in (0, -signal.SIGSEGV, -signal.SIGABRT), proc.stdout[-2000:]
-    assert proc.returncode > 0, proc.returncode
+    assert proc.returncode > 0, (proc.returncode, proc.stdout[-2000:])
+    assert proc.returncode not in (-signal.SIGSEGV, -signal.SIGABRT)
     assert errors, proc.stdout[-2000:]
     assert expected in errors[0], errors[0]
+    print(f"\nERRORTABLE | {name} | {errors[0]}")
+
+
+def test_table_is_broad():
+    assert len(CASES) >= 40
+    families = {c[0].split("_")[0] for c in CASES}
+    assert families == {"rot", "exp", "mvv"}

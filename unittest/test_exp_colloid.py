@@ -1,7 +1,6 @@
 """pair_style exp/colloid: force law, conservation, equivalence with the fused
 dpd/rot ... exp b path, and input errors."""
 
-import signal
 
 import numpy as np
 import pytest
@@ -107,33 +106,6 @@ def test_overlay_equals_fused(build, tmp_path, nprocs):
     assert np.abs(xf[:, 1:4] - xo[:, 1:4]).max() < 1e-10
     assert np.allclose(tf["PotEng"], to["PotEng"], rtol=1e-10)
     assert np.allclose(tf["Press"], to["Press"], rtol=1e-8)
-
-
-ERRORS = [
-    ("pair_style exp/colloid", "pair_coeff * * 30 3", "missing argument"),
-    ("pair_style exp/colloid 0", "pair_coeff * * 30 3", "cutoff 0 must be > 0"),
-    ("pair_style exp/colloid -1.5", "pair_coeff * * 30 3", "cutoff -1.5 must be > 0"),
-    ("pair_style exp/colloid x", "pair_coeff * * 30 3", "Expected floating point parameter instead of 'x'"),
-    ("pair_style exp/colloid 1.5 2", "pair_coeff * * 30 3", "Unknown pair_style exp/colloid keyword: 2"),
-    ("pair_style exp/colloid 1.5", "pair_coeff * * 30", "missing argument"),
-    ("pair_style exp/colloid 1.5", "pair_coeff * * 30 0", "b 0 must be > 0"),
-    ("pair_style exp/colloid 1.5", "pair_coeff * * 30 -2", "b -2 must be > 0"),
-    ("pair_style exp/colloid 1.5", "pair_coeff * * thirty 3", "instead of 'thirty'"),
-    ("pair_style exp/colloid 1.5", "pair_coeff * * 30 3 0", "cutoff 0 must be > 0"),
-    ("pair_style exp/colloid 1.5", "pair_coeff * * 30 3 1.5 9", "Unknown pair_coeff (exp/colloid) keyword: 9"),
-    ("pair_style exp/colloid 1.5", "pair_coeff 1 1 30 3\npair_coeff 2 2 30 3",
-     "coefficients for types 1 2 are not set"),
-]
-
-
-@pytest.mark.parametrize("case", ERRORS, ids=[f"err{k}" for k in range(len(ERRORS))])
-def test_bad_input_gives_clear_error(build, tmp_path, case):
-    style, coeff, expected = case
-    proc = run_deck(atomic_box(build.plugin, n=50) + f"{style}\n{coeff}\nrun 0\n", tmp_path,
-                    check=False, timeout=60)
-    errors = [l for l in proc.stdout.splitlines() if l.startswith("ERROR")]
-    assert proc.returncode > 0 and proc.returncode not in (-signal.SIGSEGV,)
-    assert errors and expected in errors[0], proc.stdout[-1500:]
 
 
 def test_omp_and_fix_adapt(build, tmp_path):

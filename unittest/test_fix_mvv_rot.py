@@ -1,7 +1,6 @@
 """fix mvv/rot: equality with fix nve/sphere at lambda = 1/2, Lees-Edwards shear,
 angular momentum, exact continuation across runs and restarts, input errors."""
 
-import signal
 
 import numpy as np
 import pytest
@@ -178,43 +177,3 @@ run 100
 """
     # point particles (radius 0) are fine when no torque can act
     run_deck(deck, tmp_path)
-
-
-ERRORS = [
-    ("atomic", "fix 1 all mvv/rot", "requires atom_style sphere"),
-    ("sphere", "fix 1 all mvv/rot lambda 0", "lambda 0 must be in (0, 1]"),
-    ("sphere", "fix 1 all mvv/rot lambda 1.5", "lambda 1.5 must be in (0, 1]"),
-    ("sphere", "fix 1 all mvv/rot lambda", "missing argument"),
-    ("sphere", "fix 1 all mvv/rot lambda half", "instead of 'half'"),
-    ("sphere", "fix 1 all mvv/rot inertia 0", "inertia factor 0 must be > 0"),
-    ("sphere", "fix 1 all mvv/rot inertia -0.4", "inertia factor -0.4 must be > 0"),
-    ("sphere", "fix 1 all mvv/rot spin on", "Unknown fix mvv/rot keyword: spin"),
-    ("sphere_r0", "fix 1 all mvv/rot", "needs a positive radius for atom"),
-]
-
-
-@pytest.mark.parametrize("case", ERRORS, ids=[f"err{k}" for k in range(len(ERRORS))])
-def test_bad_input_gives_clear_error(build, tmp_path, case):
-    style, fix, expected = case
-    atom_style = "atomic" if style == "atomic" else "sphere"
-    mass = "mass * 1.0" if style == "atomic" else "set group all mass 1.0"
-    diameter = "set group all diameter 0.0" if style == "sphere_r0" else ""
-    pair = ("pair_style dpd 1.0 1.0 1\npair_coeff * * 25 4.5" if style == "atomic"
-            else "pair_style dpd/rot 1.0 1.0 1\npair_coeff * * 25 4.5 4.5 0.25")
-    deck = f"""plugin load {build.plugin}
-units lj
-atom_style {atom_style}
-comm_modify vel yes
-region box block 0 4 0 4 0 4
-create_box 1 box
-create_atoms 1 random 100 1 NULL
-{mass}
-{diameter}
-{pair}
-{fix}
-run 0
-"""
-    proc = run_deck(deck, tmp_path, check=False, timeout=60)
-    errors = [l for l in proc.stdout.splitlines() if l.startswith("ERROR")]
-    assert proc.returncode > 0 and proc.returncode != -signal.SIGSEGV
-    assert errors and expected in errors[0], proc.stdout[-1500:]

@@ -157,18 +157,22 @@ group col type 2
 neigh_modify every 1 delay 0 check yes
 fix 1 all nve/sphere
 timestep 0.0002
+thermo_style custom step temp pe press pxy
+thermo_modify format float %.15g
 thermo 50
 """
 
 
-def final_state(build, deck, tmp_path, nprocs=1, args=None):
-    run_deck(deck + dump_positions("final.dump", 100) + "run 100\n", tmp_path, nprocs=nprocs,
-             args=args)
-    return read_last_dump(tmp_path / "final.dump")
+def final_state(build, deck, tmp_path, nprocs=1, args=None, with_thermo=False):
+    proc = run_deck(deck + dump_positions("final.dump", 100) + "run 100\n", tmp_path,
+                    nprocs=nprocs, args=args)
+    state = read_last_dump(tmp_path / "final.dump")
+    return (state, parse_thermo(proc.stdout)[-1]) if with_thermo else state
 
 
 VARIANTS = {
     "mpi2": dict(nprocs=2),
+    "mpi4_on_2_cores": dict(nprocs=4),
     "omp2": dict(args=["-sf", "omp", "-pk", "omp", "2"]),
     "newton_off": dict(newton="off"),
     "mpi2_newton_off": dict(nprocs=2, newton="off"),
@@ -182,9 +186,13 @@ def test_trajectory_independent_of_decomposition(build, tmp_path, mixture_data, 
     opts = dict(VARIANTS[variant])
     nprocs = opts.pop("nprocs", 1)
     args = opts.pop("args", None)
-    ref = final_state(build, from_data(build.plugin, mixture_data), tmp_path / "ref")
-    got = final_state(build, from_data(build.plugin, mixture_data, **opts), tmp_path / variant,
-                      nprocs=nprocs, args=args)
+    ref, ref_th = final_state(build, from_data(build.plugin, mixture_data), tmp_path / "ref",
+                              with_thermo=True)
+    got, got_th = final_state(build, from_data(build.plugin, mixture_data, **opts),
+                              tmp_path / variant, nprocs=nprocs, args=args, with_thermo=True)
+    # the same thermodynamic output
+    for key in ("Temp", "PotEng", "Press", "Pxy"):
+        assert np.allclose(got_th[key], ref_th[key], rtol=1e-9, atol=1e-9), key
     assert got.shape == ref.shape
     assert np.array_equal(got[:, 0], ref[:, 0])
     dx = np.abs(got[:, 1:4] - ref[:, 1:4]).max()

@@ -1,0 +1,106 @@
+#!/usr/bin/python3
+"""Cost per step of dpd/rot against stock LAMMPS pair styles on the same solvent box
+(density 3, rc = 1, atom_style sphere, same neighbor settings, fix nve/sphere).
+Contenders run in alternation (A B C ... A B C ...) and the median of the repeats is
+reported, as ratios to stock pair_style dpd.
+
+  /usr/bin/python3 bench/pair_cost.py [--L 16] [--steps 500] [--repeats 3] [--out DIR]"""
+
+import argparse
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "python"))
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from dpdrot import Build, run_deck  # noqa: E402
+
+CONTENDERS = {
+    "dpd": "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5",
+    "dpd/rot gS=0 s=1": "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 0.0 1.0",
+    "dpd/rot full s=1": "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 1.0",
+    "dpd/ext s=1": "pair_style dpd/ext 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 1.0 1.0",
+    "dpd/rot full s=0.25": "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25",
+    "dpd/ext s=0.25": "pair_style dpd/ext 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25 0.25",
+    "dpd/rot full s=1 uniform":
+        "pair_style dpd/rot 1.0 1.0 2981 noise uniform\npair_coeff 1 1 25.0 4.5 4.5 1.0",
+}
+
+
+def deck(plugin, L, steps, pair):
+    return f"""plugin load {plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+region box block 0 {L} 0 {L} 0 {L}
+create_box 1 box
+create_atoms 1 random {int(3 * L**3)} 8191 NULL
+set type 1 diameter 0.54
+set type 1 mass 1.0
+velocity all create 1.0 4928 loop geom
+{pair}
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve/sphere
+timestep 0.005
+thermo {steps}
+run 200
+run {steps}
+"""
+
+
+def loop_time(text):
+    times = re.findall(r"Loop time of ([0-9.eE+-]+) on", text)
+    return float(times[-1])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--L", type=float, default=16.0)
+    ap.add_argument("--steps", type=int, default=500)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--out", default=str(REPO / "build/bench/pair_cost"))
+    args = ap.parse_args()
+    build = Build.find()
+    out = Path(args.out)
+    times = {name: [] for name in CONTENDERS}
+    for rep in range(args.repeats):
+        for name, pair in CONTENDERS.items():
+            proc = run_deck(deck(build.plugin, args.L, args.steps, pair),
+                            out / f"{rep}_{re.sub(r'[^a-z0-9]+', '_', name)}")
+            times[name].append(loop_time(proc.stdout))
+    natoms = int(3 * args.L**3)
+    base = np.median(times["dpd"])
+    rows = []
+    print(f"{natoms} atoms, {args.steps} steps, median of {args.repeats} alternated repeats")
+    for name, t in times.items():
+        med = float(np.median(t))
+        rows.append((name, med, med / base, med / (natoms * args.steps) * 1e9))
+        print(f"  {name:26s} {med:8.3f} s   {med / base:5.2f} x dpd   "
+              f"{rows[-1][3]:6.1f} ns/atom-step")
+    ratio = lambda a, b: float(np.median(times[a]) / np.median(times[b]))
+    print(f"  dpd/rot full / dpd/ext at s=1:    {ratio('dpd/rot full s=1', 'dpd/ext s=1'):.2f}")
+    print(f"  dpd/rot full / dpd/ext at s=0.25: {ratio('dpd/rot full s=0.25', 'dpd/ext s=0.25'):.2f}")
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "pair_cost.csv", "w") as fh:
+        fh.write("contender,median_loop_s,ratio_to_dpd,ns_per_atom_step\n")
+        fh.writelines(f"{n},{m:.4f},{r:.3f},{p:.2f}\n" for n, m, r, p in rows)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.barh([r[0] for r in rows], [r[2] for r in rows])
+    ax.axvline(1.0, color="gray", ls=":")
+    ax.set_xlabel("time per step / stock pair_style dpd")
+    fig.tight_layout()
+    fig.savefig(out / "pair_cost.png", dpi=110)
+    print(f"wrote {out / 'pair_cost.csv'} and {out / 'pair_cost.png'}")
+
+
+if __name__ == "__main__":
+    main()
