@@ -11,13 +11,70 @@
 #ifndef DPDROT_NOISE_H
 #define DPDROT_NOISE_H
 
-#include <Random123/boxmuller.hpp>
 #include <Random123/philox.h>
 #include <Random123/uniform.hpp>
 
+#include <cmath>
 #include <cstdint>
 
 namespace DPDRot {
+
+// Ziggurat tables for the unit normal (Marsaglia & Tsang, J. Stat. Softw. 5 (2000) 8),
+// 128 layers: 98.8% of draws cost one table look-up, a compare and a multiply.
+struct ZigguratTables {
+  uint32_t kn[128];
+  double wn[128], fn[128];
+  static constexpr double R = 3.442619855899;    // start of the tail
+
+  ZigguratTables()
+  {
+    const double m1 = 2147483648.0, vn = 9.91256303526217e-3;
+    double dn = R, tn = R;
+    const double q = vn / std::exp(-0.5 * dn * dn);
+    kn[0] = static_cast<uint32_t>((dn / q) * m1);
+    kn[1] = 0;
+    wn[0] = q / m1;
+    wn[127] = dn / m1;
+    fn[0] = 1.0;
+    fn[127] = std::exp(-0.5 * dn * dn);
+    for (int i = 126; i >= 1; i--) {
+      dn = std::sqrt(-2.0 * std::log(vn / dn + std::exp(-0.5 * dn * dn)));
+      kn[i + 1] = static_cast<uint32_t>((dn / tn) * m1);
+      tn = dn;
+      fn[i] = std::exp(-0.5 * dn * dn);
+      wn[i] = dn / m1;
+    }
+  }
+};
+inline const ZigguratTables ziggurat_tables;
+
+// One unit normal from the 32-bit word u; the rare rejections draw further words
+// from next() (a deterministic stream), so the result is a pure function of the keys.
+template <class Next> inline double ziggurat_normal(uint32_t u, Next &&next)
+{
+  const ZigguratTables &z = ziggurat_tables;
+  int32_t hz = static_cast<int32_t>(u);
+  uint32_t iz = u & 127u;
+  auto absu = [](int32_t h) { return h < 0 ? 0u - static_cast<uint32_t>(h) : static_cast<uint32_t>(h); };
+  if (absu(hz) < z.kn[iz]) return hz * z.wn[iz];
+  for (;;) {
+    const double x = hz * z.wn[iz];
+    if (iz == 0) {    // the tail beyond R (Marsaglia's method)
+      double xt, yt;
+      do {
+        xt = -std::log(r123::u01<double>(next())) / ZigguratTables::R;
+        yt = -std::log(r123::u01<double>(next()));
+      } while (yt + yt < xt * xt);
+      return hz > 0 ? ZigguratTables::R + xt : -ZigguratTables::R - xt;
+    }
+    if (z.fn[iz] + r123::u01<double>(next()) * (z.fn[iz - 1] - z.fn[iz]) < std::exp(-0.5 * x * x))
+      return x;
+    const uint32_t v = next();
+    hz = static_cast<int32_t>(v);
+    iz = v & 127u;
+    if (absu(hz) < z.kn[iz]) return hz * z.wn[iz];
+  }
+}
 
 enum NoiseKind : int { NOISE_GAUSSIAN = 0, NOISE_UNIFORM = 1 };
 
@@ -47,13 +104,25 @@ class PairNoise {
     const double sign = ordered ? 1.0 : -1.0;
 
     if (NOISE == NOISE_GAUSSIAN) {
-      const r123::float2 g01 = r123::boxmuller(rnd[0], rnd[1]);
-      xi_par = g01.x;
+      // rejections (1.2% of draws) continue on counters with the top bit of the
+      // last word flipped, a set the first draw of a pair never uses
+      r123::Philox4x32::ctr_type extra_ctr = ctr;
+      extra_ctr[3] ^= 0x80000000u;
+      r123::Philox4x32::ctr_type extra = {{0, 0, 0, 0}};
+      int used = 4;
+      auto next = [&]() -> uint32_t {
+        if (used == 4) {
+          extra_ctr[2] += 0x9E3779B9u;    // a fresh block for every four words
+          extra = philox_(extra_ctr, key_);
+          used = 0;
+        }
+        return extra[used++];
+      };
+      xi_par = ziggurat_normal(rnd[0], next);
       if (SHEAR) {
-        const r123::float2 g23 = r123::boxmuller(rnd[2], rnd[3]);
-        xi[0] = sign * g01.y;
-        xi[1] = sign * g23.x;
-        xi[2] = sign * g23.y;
+        xi[0] = sign * ziggurat_normal(rnd[1], next);
+        xi[1] = sign * ziggurat_normal(rnd[2], next);
+        xi[2] = sign * ziggurat_normal(rnd[3], next);
       }
     } else {
       // uniform on (-sqrt 3, sqrt 3): zero mean, unit variance

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from dpdrot import block_average, diffusion_coefficient, msd_multi_origin, parse_thermo, rdf
+from dpdrot import (block_average, centre_fit, diffusion_coefficient, local_shear_rate,
+                    msd_multi_origin, parse_thermo, rdf, rpf_shear_stress, rpf_viscosity)
 
 
 def test_block_average_of_correlated_series():
@@ -64,3 +65,29 @@ Loop time
     assert len(runs) == 2
     assert list(runs[0]["Press"]) == [2.0, 2.1]
     assert list(runs[1]["Step"]) == [10, 20]
+
+
+def test_rpf_fit_recovers_viscosity_from_noisy_profile():
+    rng = np.random.default_rng(4)
+    L, rho, g, eta, drift = 20.0, 3.0, 0.05, 3.7, 0.02
+    y = (np.arange(80) + 0.5) * L / 80
+    H = L / 2
+    s = np.where(y < H, y, y - H)
+    v = np.where(y < H, 1, -1) * rho * g / (2 * eta) * s * (H - s) + drift
+    fits = [rpf_viscosity(y, v + rng.normal(scale=0.01, size=y.size), L, rho, g)
+            for _ in range(50)]
+    etas = np.array([f.eta for f in fits])
+    assert np.mean(etas) == pytest.approx(eta, rel=0.01)
+    assert np.mean([f.offset for f in fits]) == pytest.approx(drift, abs=0.002)
+    assert fits[0].residual == pytest.approx(0.01, rel=0.3)
+    # a Newtonian profile's centre curvature gives the same viscosity
+    eta0, vc = centre_fit(y, v, centre=H / 2, halfwidth=H / 3, rho=rho, g=g)
+    assert eta0 == pytest.approx(eta, rel=1e-9)
+    assert vc == pytest.approx(rho * g * H * H / (8 * eta) + drift, rel=1e-9)
+
+
+def test_local_shear_rate_and_stress():
+    y = np.linspace(0, 5, 51)
+    r, rate = local_shear_rate(y, 0.3 * y**2, spacing=0.1)
+    assert np.allclose(rate, 0.6 * r, rtol=1e-6, atol=1e-6)
+    assert np.allclose(rpf_shear_stress([0.0, 2.5, 5.0, 7.5], 10.0, 3.0, 0.1), [0.75, 0.0, 0.75, 0.0])

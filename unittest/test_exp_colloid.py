@@ -68,6 +68,7 @@ run 20000
     assert runs[0]["v_fabs"][0] < 1e-9
     nve = runs[-1]
     drift = np.abs(nve["TotEng"] - nve["TotEng"][0]).max()
+    print(f"\nMEASURED exp/colloid NVE energy drift per particle, dt=0.0025, 20000 steps: {drift:.2e}")
     assert drift < 5e-5, drift
     assert np.ptp(nve["PotEng"]) > 0.01    # energy does flow between kinetic and potential
     assert nve["v_fabs"].max() < 1e-9
@@ -103,6 +104,7 @@ def test_overlay_equals_fused(build, tmp_path, nprocs):
         out[name] = (read_last_dump(tmp_path / name / "final.dump"),
                      parse_thermo(proc.stdout)[-1])
     (xf, tf), (xo, to) = out["fused"], out["overlay"]
+    print(f"\nMEASURED fused vs overlay on {nprocs} rank(s): max dx {np.abs(xf[:, 1:4] - xo[:, 1:4]).max():.1e}")
     assert np.abs(xf[:, 1:4] - xo[:, 1:4]).max() < 1e-10
     assert np.allclose(tf["PotEng"], to["PotEng"], rtol=1e-10)
     assert np.allclose(tf["Press"], to["Press"], rtol=1e-8)

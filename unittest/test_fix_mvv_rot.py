@@ -93,6 +93,7 @@ def test_lees_edwards_linear_profile_and_temperatures(build, tmp_path):
     th = parse_thermo(proc.stdout)[-1]
     t_trans = block_average(th["c_td"][1:], 10)
     t_rot = block_average(th["v_trot"][1:], 10)
+    print(f"\nMEASURED Lees-Edwards lambda=0.65 dt={DT}: kT trans {t_trans}, spin {t_rot}")
     assert abs(t_trans.mean - 1.0) < 0.02, str(t_trans)
     # spins follow half the vorticity (-rate/2), with kT about it
     assert abs(t_rot.mean - 1.0) < 0.02, str(t_rot)
@@ -108,6 +109,8 @@ def test_lees_edwards_linear_profile_and_temperatures(build, tmp_path):
     assert abs(slope - RATE) < 0.02 * RATE, slope
     # linear everywhere, including the layers at the periodic boundary (no kink)
     dev = np.abs(vx - (slope * y + icept)).max()
+    print(f"MEASURED profile slope {slope:.4f} (rate {RATE}), max deviation {dev:.4f}"
+          f" = {dev / (RATE * SHEAR_L):.2%} of rate*L; edge bins {vx[0]:.3f} {vx[-1]:.3f}")
     assert dev < 0.02 * RATE * SHEAR_L, (dev, vx[:2], vx[-2:])
 
 
@@ -151,6 +154,9 @@ thermo 50
         # Under shear fix deform recomputes the tilt from the new run's start, which
         # can differ in the last bit; positions still agree to 1e-12, velocities and
         # spins to 1e-12 of their thermal scale (sqrt(kT/m), sqrt(kT/I) ~ 6).
+        print(f"\nMEASURED restart under shear ({variant}): dx {np.abs(got[:, 1:4] - ref[:, 1:4]).max():.1e}"
+              f" dv {np.abs(got[:, 4:7] - ref[:, 4:7]).max():.1e}"
+              f" dw {np.abs(got[:, 7:10] - ref[:, 7:10]).max():.1e}")
         assert np.abs(got[:, 1:4] - ref[:, 1:4]).max() < 1e-12, variant
         for cols in (slice(4, 7), slice(7, 10)):
             scale = np.sqrt((ref[:, cols] ** 2).mean())

@@ -8,8 +8,10 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
@@ -331,4 +333,39 @@ TEST(Noise, MomentsAndSymmetry)
   PairNoise other(2);
   other.draw<NOISE_GAUSSIAN, false>(10, 1, 2, p2, x);
   EXPECT_NE(p1, p2);
+}
+
+// The Gaussian is a unit normal: its empirical CDF matches Phi within a
+// Kolmogorov-Smirnov bound at 1e-3 significance, including the tails that the
+// ziggurat's rejection branches produce.
+TEST(Noise, GaussianDistribution)
+{
+  PairNoise noise(2718);
+  const int n = 1000000;
+  std::vector<double> x;
+  x.reserve(4 * n / 1000 * 1000);
+  for (int t = 0; t < n / 4; t++) {
+    double p, xi[3];
+    noise.draw<NOISE_GAUSSIAN, true>(t / 1000, 1 + t % 1000, 7777, p, xi);
+    x.push_back(p);
+    x.push_back(xi[0]);
+    x.push_back(xi[1]);
+    x.push_back(xi[2]);
+  }
+  std::sort(x.begin(), x.end());
+  const double m = double(x.size());
+  double dmax = 0.0;
+  for (size_t k = 0; k < x.size(); k += 97) {
+    const double phi = 0.5 * std::erfc(-x[k] / std::sqrt(2.0));
+    dmax = std::max(dmax, std::fabs((k + 0.5) / m - phi));
+  }
+  EXPECT_LT(dmax, 1.95 / std::sqrt(m));
+  // tail mass beyond 3 and beyond the ziggurat's base layer R = 3.44
+  auto tail = [&](double c) {
+    return double(std::count_if(x.begin(), x.end(), [c](double v) { return std::fabs(v) > c; })) / m;
+  };
+  for (double c : {3.0, 3.442619855899, 4.0}) {
+    const double expect = std::erfc(c / std::sqrt(2.0));
+    EXPECT_NEAR(tail(c), expect, 5.0 * std::sqrt(expect / m)) << c;
+  }
 }

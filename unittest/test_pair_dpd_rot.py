@@ -27,6 +27,7 @@ run 1000
     p = np.stack([th["c_p[1]"], th["c_p[2]"], th["c_p[3]"]], axis=1)
     # the momentum scale of the system: sqrt(N m kT) ~ 25
     drift = np.abs(p - p[0]).max()
+    print(f"\nMEASURED linear momentum drift over 1000 steps: {drift:.2e}")
     assert drift < 1e-10, drift
 
 
@@ -75,6 +76,7 @@ def check_angular_momentum(build, tmp_path, integrator):
     scale = np.linalg.norm(L[0])
     assert scale > 1.0    # the cluster does carry angular momentum
     rel = np.abs(L - L[0]).max() / scale
+    print(f"\nMEASURED angular momentum drift ({integrator}), relative: {rel:.2e} of |L| = {scale:.3g}")
     assert rel < 1e-10, rel
     # and spin really is exchanged: the orbital part alone changes
     assert np.ptp(th["c_L[4]"]) > 1e-6 * scale
@@ -102,6 +104,7 @@ thermo_style custom step c_tt c_tr
 run 40000
 """
     T = temperatures(build, deck, tmp_path)
+    print("\nMEASURED pure solvent dt=0.002:", {k: str(v) for k, v in T.items()})
     for key in ("c_tt", "c_tr"):
         stat = T[key]
         assert abs(stat.mean - 1.0) < 0.01 + 3 * stat.sem, (key, str(stat))
@@ -122,7 +125,7 @@ run 250000
 """
     T = temperatures(build, deck, tmp_path)
     report = {k: str(v) for k, v in T.items()}
-    print(report)
+    print("\nMEASURED colloid mixture dt=1e-4:", report)
     for key, stat in T.items():
         assert abs(stat.mean - 1.0) < 0.01 + 3 * stat.sem, report
         assert stat.sem < 0.006, report
@@ -196,6 +199,7 @@ def test_trajectory_independent_of_decomposition(build, tmp_path, mixture_data, 
     assert got.shape == ref.shape
     assert np.array_equal(got[:, 0], ref[:, 0])
     dx = np.abs(got[:, 1:4] - ref[:, 1:4]).max()
+    print(f"\nMEASURED {variant}: max position difference after 100 steps {dx:.2e}")
     assert dx < 1e-10, dx
     # and the particles did move (the comparison is not vacuous)
     assert np.abs(ref[:, 4:7]).max() > 0.1
@@ -219,7 +223,9 @@ timestep 0.0002
     run_deck(cont, tmp_path / "cont")
     got = read_last_dump(tmp_path / "cont" / "final.dump")
     assert np.array_equal(got[:, 0], ref[:, 0])
-    assert np.abs(got[:, 1:] - ref[:, 1:]).max() < 1e-12
+    diff = np.abs(got[:, 1:] - ref[:, 1:]).max()
+    print(f"\nMEASURED restart continuation (nve/sphere): max difference {diff:.2e}")
+    assert diff < 1e-12
 
 
 def test_write_data_round_trip(build, tmp_path):

@@ -96,7 +96,7 @@ def test_reduces_to_stock_lammps(build, tmp_path, case):
     b = measure(build, tmp_path / "stock", stock, integrator)
     report = (f"{case}: D {a[0]:.4f}+-{a[1]:.4f} vs {b[0]:.4f}+-{b[1]:.4f}; "
               f"eta {a[2]:.4f}+-{a[3]:.4f} vs {b[2]:.4f}+-{b[3]:.4f}")
-    print(report)
+    print("\nMEASURED " + report)
     assert abs(a[0] - b[0]) < 3.5 * np.hypot(a[1], b[1]), report
     assert abs(a[2] - b[2]) < 3.5 * np.hypot(a[3], b[3]), report
     # the error bars are tight enough for the comparison to mean something

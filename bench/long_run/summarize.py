@@ -25,6 +25,9 @@ def main(*logs):
     blocks = []
     for lo in range(10000, int(steps[-1]), 10000):
         sel = (steps > lo) & (steps <= lo + 10000)
+        if not sel.any():
+            print(f"{lo:6d}+     (no thermo output: log incomplete)")
+            continue
         vals = [get(k)[sel].mean() for k in ("c_td", "c_tdc", "v_trot", "c_p[4]")]
         blocks.append(vals)
         print(f"{lo:6d}+     {vals[0]:.4f}           {vals[1]:.4f}        {vals[2]:.4f}"
