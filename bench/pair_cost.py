@@ -22,6 +22,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from dpdrot import Build, run_deck  # noqa: E402
+from dpdrot.decks import solvent_box  # noqa: E402
 
 CONTENDERS = {
     "dpd": "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5",
@@ -36,19 +37,7 @@ CONTENDERS = {
 
 
 def deck(plugin, L, steps, pair):
-    return f"""plugin load {plugin}
-units lj
-atom_style sphere
-comm_modify vel yes
-region box block 0 {L} 0 {L} 0 {L}
-create_box 1 box
-create_atoms 1 random {int(3 * L**3)} 8191 NULL
-set type 1 diameter 0.54
-set type 1 mass 1.0
-velocity all create 1.0 4928 loop geom
-{pair}
-neighbor 0.3 bin
-neigh_modify every 1 delay 0 check yes
+    return solvent_box(plugin, L=L, seed=8191) + f"""{pair}
 fix 1 all nve/sphere
 timestep 0.005
 thermo {steps}

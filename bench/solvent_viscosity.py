@@ -24,6 +24,7 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from dpdrot.decks import solvent_box  # noqa: E402
 from dpdrot import (Build, block_average, diffusion_coefficient, msd_multi_origin,  # noqa: E402
                     parse_thermo, read_dump_frames, rpf_viscosity, run_deck)
 
@@ -31,27 +32,13 @@ DT = 0.005
 PAIR = "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
 
 
-def header(plugin, L, prism):
-    box = f"region box prism 0 {L} 0 {L} 0 {L} 0 0 0" if prism else \
-        f"region box block 0 {L} 0 {L} 0 {L}"
-    return f"""plugin load {plugin}
-units lj
-atom_style sphere
-comm_modify vel yes
-{box}
-create_box 1 box
-create_atoms 1 random {int(3 * L**3)} 8191 NULL
-set type 1 diameter 0.54
-set type 1 mass 1.0
-velocity all create 1.0 4928 loop geom
-{PAIR}neighbor 0.3 bin
-neigh_modify every 1 delay 0 check yes
-"""
+def header(plugin, L, rate=None):
+    return solvent_box(plugin, L=L, seed=8191, shear_rate=rate) + PAIR
 
 
 def rpf(build, out, L, steps, integrator, g):
     nbins = 40
-    deck = header(build.plugin, L, False) + f"""fix 1 all {integrator}
+    deck = header(build.plugin, L) + f"""fix 1 all {integrator}
 variable fx atom mass*{g}*(2*(y<{L / 2})-1)
 fix 2 all addforce v_fx 0.0 0.0
 compute layers all chunk/atom bin/1d y lower {1.0 / nbins} units reduced
@@ -72,10 +59,7 @@ run {steps}
 
 
 def lees_edwards(build, out, L, steps, integrator, rate):
-    deck = header(build.plugin, L, True).replace(
-        "velocity all create 1.0 4928 loop geom",
-        f"velocity all create 1.0 4928 loop geom\nvelocity all ramp vx 0 {rate * L} y 0 {L} sum yes") + \
-        f"""fix 1 all {integrator}
+    deck = header(build.plugin, L, rate) + f"""fix 1 all {integrator}
 fix 2 all deform 1 xy erate {rate} remap v
 compute td all temp/deform
 compute p all pressure td
@@ -91,7 +75,7 @@ run {steps}
 
 
 def diffusion(build, out, L, integrator):
-    deck = header(build.plugin, L, False) + f"""fix 1 all {integrator}
+    deck = header(build.plugin, L) + f"""fix 1 all {integrator}
 timestep {DT}
 run 1000
 dump u all custom 20 traj.dump id xu yu zu

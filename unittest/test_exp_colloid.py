@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from dpdrot import parse_thermo, read_pair_table, run_deck
-from dpdrot.decks import dump_positions, mixture, read_last_dump
+from dpdrot.decks import (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, dump_positions, mixture,
+                          read_last_dump)
 
 A, B, RC = 30.0, 3.0, 1.6
 
@@ -74,33 +75,14 @@ run 20000
     assert nve["v_fabs"].max() < 1e-9
 
 
-FUSED = """pair_style dpd/rot 1.0 1.0 34387
-pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
-pair_coeff 1 2 30.0 500 1800 0.25 1.6 exp 3.0
-pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
-"""
-OVERLAY = """pair_style hybrid/overlay dpd/rot 1.0 1.0 34387 exp/colloid 1.0
-pair_coeff 1 1 dpd/rot 25.0 4.5 4.5 0.25 1.0
-pair_coeff 1 2 dpd/rot 0.0 500 1800 0.25 1.6
-pair_coeff 2 2 dpd/rot 0.0 0.045 0.045 0.25 2.4
-pair_coeff 1 2 exp/colloid 30.0 3.0 1.6
-pair_coeff 2 2 exp/colloid 100.0 5.0 2.4
-"""
-
-
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_overlay_equals_fused(build, tmp_path, nprocs):
-    base = mixture(build.plugin).replace(
-        "pair_style dpd/rot 1.0 1.0 34387\npair_coeff 1 1 25.0 4.5 4.5 0.25 1.0\n"
-        "pair_coeff 1 2 30.0 500 1800 0.25 1.6 exp 3.0\n"
-        "pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0\n", "{pairs}")
-    assert "{pairs}" in base
     tail = ("fix 1 all nve/sphere\ntimestep 0.0002\nthermo_style custom step pe press\n"
             "thermo_modify format float %.15g\nthermo 50\n" + dump_positions("final.dump", 100)
             + "run 100\n")
     out = {}
-    for name, pairs in (("fused", FUSED), ("overlay", OVERLAY)):
-        proc = run_deck(base.replace("{pairs}", pairs) + tail, tmp_path / name, nprocs=nprocs)
+    for name, pairs in (("fused", MIXTURE_PAIRS), ("overlay", MIXTURE_PAIRS_OVERLAY)):
+        proc = run_deck(mixture(build.plugin, pairs=pairs) + tail, tmp_path / name, nprocs=nprocs)
         out[name] = (read_last_dump(tmp_path / name / "final.dump"),
                      parse_thermo(proc.stdout)[-1])
     (xf, tf), (xo, to) = out["fused"], out["overlay"]

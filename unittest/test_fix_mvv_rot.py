@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from dpdrot import block_average, parse_thermo, run_deck
-from dpdrot.decks import MIXTURE_PAIRS, dump_positions, read_last_dump
+from dpdrot.decks import MIXTURE_PAIRS, dump_positions, read_last_dump, solvent_box
 from test_pair_dpd_rot import check_angular_momentum
 
 
@@ -54,23 +54,8 @@ DT = 0.001
 
 
 def sheared_solvent(plugin, integrator, nprod):
-    n = int(3 * SHEAR_L**3)
-    return f"""plugin load {plugin}
-units lj
-atom_style sphere
-comm_modify vel yes
-region box prism 0 {SHEAR_L} 0 {SHEAR_L} 0 {SHEAR_L} 0 0 0
-create_box 1 box
-create_atoms 1 random {n} 5151 NULL
-set type 1 diameter 0.54
-set type 1 mass 1.0
-velocity all create 1.0 4928 loop geom
-# start in the frame temp/deform measures from: u_x = rate (y - ylo)
-velocity all ramp vx 0 {RATE * SHEAR_L} y 0 {SHEAR_L} sum yes
-pair_style dpd/rot 1.0 1.0 34387
+    return solvent_box(plugin, L=SHEAR_L, seed=5151, shear_rate=RATE) + f"""pair_style dpd/rot 1.0 1.0 34387
 pair_coeff 1 1 25.0 4.5 4.5 0.25
-neighbor 0.3 bin
-neigh_modify every 1 delay 0 check yes
 fix 1 all {integrator}
 fix 2 all deform 1 xy erate {RATE} remap v
 compute td all temp/deform

@@ -13,6 +13,7 @@ comparison is like for like. Agreement within 3.5 combined standard errors."""
 import numpy as np
 import pytest
 
+from dpdrot.decks import solvent_box
 from dpdrot import (block_average, diffusion_coefficient, msd_multi_origin, parse_thermo,
                     read_dump_frames, run_deck)
 
@@ -24,24 +25,7 @@ FRAME = 25    # steps between MSD frames
 
 
 def header(plugin, shear):
-    box = (f"region box prism 0 {L} 0 {L} 0 {L} 0 0 0" if shear
-           else f"region box block 0 {L} 0 {L} 0 {L}")
-    n = int(3 * L**3)
-    # sheared boxes start in the frame of temp/deform: u_x = rate (y - ylo)
-    ramp = f"velocity all ramp vx 0 {RATE * L} y 0 {L} sum yes\n" if shear else ""
-    return f"""plugin load {plugin}
-units lj
-atom_style sphere
-comm_modify vel yes
-{box}
-create_box 1 box
-create_atoms 1 random {n} 8191 NULL
-set type 1 diameter 0.54
-set type 1 mass 1.0
-velocity all create 1.0 4928 loop geom
-{ramp}neighbor 0.3 bin
-neigh_modify every 1 delay 0 check yes
-"""
+    return solvent_box(plugin, L=L, seed=8191, shear_rate=RATE if shear else None)
 
 
 def measure(build, tmp_path, pair, integrator):

@@ -8,18 +8,24 @@ comm_modify vel yes
 
 
 def solvent_box(plugin, L=6.0, nsol=None, seed=12345, radius=0.27, boundary="p p p",
-                ntypes=1, extra_create="", velocities=True):
-    """A periodic box of solvent at density 3 (radius 0.27, mass 1)."""
+                ntypes=1, extra_create="", velocities=True, shear_rate=None):
+    """A periodic box of solvent at density 3 (radius 0.27, mass 1). With shear_rate the
+    box is triclinic (for fix deform) and the velocities start in the frame that
+    compute temp/deform measures from, u_x = rate (y - ylo)."""
     nsol = int(round(3 * L**3)) if nsol is None else nsol
+    region = (f"prism 0 {L} 0 {L} 0 {L} 0 0 0" if shear_rate is not None
+              else f"block 0 {L} 0 {L} 0 {L}")
+    vel = "velocity all create 1.0 4928 loop geom\n" if velocities else ""
+    if velocities and shear_rate is not None:
+        vel += f"velocity all ramp vx 0 {shear_rate * L} y 0 {L} sum yes\n"
     return HEADER.format(plugin=plugin) + f"""boundary {boundary}
-region box block 0 {L} 0 {L} 0 {L}
+region box {region}
 create_box {ntypes} box
 {extra_create}
 create_atoms 1 random {nsol} {seed} NULL
 set type 1 diameter {2 * radius}
 set type 1 mass 1.0
-{"velocity all create 1.0 4928 loop geom" if velocities else ""}
-neighbor 0.3 bin
+{vel}neighbor 0.3 bin
 neigh_modify every 1 delay 0 check yes
 """
 
@@ -46,7 +52,17 @@ pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
 """
 
 
-def mixture(plugin, L=6.0, ncol=8, boundary="p p p"):
+# the same interactions with the exponential repulsion from exp/colloid instead
+MIXTURE_PAIRS_OVERLAY = """pair_style hybrid/overlay dpd/rot 1.0 1.0 34387 exp/colloid 1.0
+pair_coeff 1 1 dpd/rot 25.0 4.5 4.5 0.25 1.0
+pair_coeff 1 2 dpd/rot 0.0 500 1800 0.25 1.6
+pair_coeff 2 2 dpd/rot 0.0 0.045 0.045 0.25 2.4
+pair_coeff 1 2 exp/colloid 30.0 3.0 1.6
+pair_coeff 2 2 exp/colloid 100.0 5.0 2.4
+"""
+
+
+def mixture(plugin, L=6.0, ncol=8, boundary="p p p", pairs=MIXTURE_PAIRS):
     # colloids first (kept apart), then solvent, then the solvent inside colloids removed
     colloids = f"create_atoms 2 random {ncol} 777 NULL overlap 2.2 maxtry 1000"
     deck = solvent_box(plugin, L=L, ntypes=2, boundary=boundary, extra_create=colloids,
@@ -56,7 +72,7 @@ set type 2 mass 10.0
 velocity all create 1.0 4928 loop geom
 group sol type 1
 group col type 2
-{MIXTURE_PAIRS}delete_atoms overlap 0.9 sol col
+{pairs}delete_atoms overlap 0.9 sol col
 """
 
 

@@ -1,0 +1,141 @@
+#!/usr/bin/python3
+"""Scaling benchmarks: fused dpd/rot ... exp b against hybrid/overlay dpd/rot + exp/colloid
+on a phi = 0.3 suspension; cost per atom-step from 3k to 400k atoms; 2 MPI ranks and
+2 OpenMP threads against 1. Contenders alternate (A B A B ...) and medians are reported.
+
+  /usr/bin/python3 bench/scaling.py [--repeats 3] [--out DIR]"""
+
+import argparse
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "python"))
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from dpdrot import Build, run_deck  # noqa: E402
+from dpdrot.decks import MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, solvent_box  # noqa: E402
+
+SOLVENT_PAIR = "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
+
+
+def solvent(plugin, L, steps):
+    return solvent_box(plugin, L=L, seed=8191) + SOLVENT_PAIR + f"""fix 1 all nve/sphere
+timestep 0.005
+thermo {steps}
+run 100
+run {steps}
+"""
+
+
+def suspension(plugin, pairs, steps, L=12.0, phi=0.3):
+    ncol = int(round(phi * L**3 / (4 / 3 * np.pi * 0.98**3)))
+    return f"""plugin load {plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+lattice sc {ncol / L**3}
+region box block 0 {L} 0 {L} 0 {L} units box
+create_box 2 box
+create_atoms 2 random {ncol} 4711 NULL overlap 1.96 maxtry 5000
+lattice none 1.0
+create_atoms 1 random {int(3 * L**3)} 8117 NULL
+group sol type 1
+group col type 2
+set type 1 diameter 0.54
+set type 1 mass 1.0
+set type 2 diameter 1.96
+set type 2 mass 10.0
+{pairs}neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+delete_atoms overlap 0.9 sol col
+velocity all create 1.0 2357 loop geom
+fix 1 all nve/sphere
+timestep 0.0001
+thermo {steps}
+run 100
+run {steps}
+"""
+
+
+def loop_time(text):
+    return float(re.findall(r"Loop time of ([0-9.eE+-]+) on", text)[-1])
+
+
+def natoms(text):
+    return int(re.findall(r"for \d+ steps with (\d+) atoms", text)[-1])
+
+
+def timed(build, deck, out, **kw):
+    proc = run_deck(deck, out, **kw)
+    return loop_time(proc.stdout), natoms(proc.stdout)
+
+
+def alternate(build, contenders, repeats, out):
+    times = {k: [] for k in contenders}
+    sizes = {}
+    for rep in range(repeats):
+        for name, (deck, kw) in contenders.items():
+            t, n = timed(build, deck, out / f"{rep}_{re.sub(r'[^a-z0-9]+', '_', name)}", **kw)
+            times[name].append(t)
+            sizes[name] = n
+    return {k: float(np.median(v)) for k, v in times.items()}, sizes
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--out", default=str(REPO / "build/bench/scaling"))
+    args = ap.parse_args()
+    build = Build.find()
+    out = Path(args.out)
+    lines = []
+
+    med, _ = alternate(build, {"fused": (suspension(build.plugin, MIXTURE_PAIRS, 1000), {}),
+                               "overlay": (suspension(build.plugin, MIXTURE_PAIRS_OVERLAY, 1000), {})},
+                       args.repeats, out / "fused")
+    lines.append(f"fused dpd/rot exp b vs hybrid/overlay, phi = 0.3, L = 12: "
+                 f"{med['fused']:.2f} s vs {med['overlay']:.2f} s -> {med['overlay'] / med['fused']:.2f}x faster")
+
+    sizes = {"3k": 10.0, "24k": 20.0, "100k": 32.2, "400k": 51.1}
+    steps = {"3k": 2000, "24k": 300, "100k": 80, "400k": 20}
+    med, n = alternate(build, {k: (solvent(build.plugin, L, steps[k]), {}) for k, L in sizes.items()},
+                       args.repeats, out / "size")
+    per = {k: med[k] / (n[k] * steps[k]) * 1e9 for k in sizes}
+    base = per["3k"]
+    lines.append("cost per atom-step (full dpd/rot, s = 0.25): " + ", ".join(
+        f"{k} ({n[k]} atoms) {per[k]:.0f} ns ({per[k] / base:.2f})" for k in sizes))
+
+    deck = solvent(build.plugin, 22.0, 300)
+    med, _ = alternate(build, {"1 rank": (deck, {}), "2 ranks": (deck, {"nprocs": 2}),
+                               "1 thread omp": (deck, {"args": ["-sf", "omp", "-pk", "omp", "1"]}),
+                               "2 threads omp": (deck, {"args": ["-sf", "omp", "-pk", "omp", "2"]})},
+                       args.repeats, out / "parallel")
+    lines.append(f"32k atoms: 2 MPI ranks {med['1 rank'] / med['2 ranks']:.2f}x faster than 1; "
+                 f"2 OpenMP threads {med['1 thread omp'] / med['2 threads omp']:.2f}x faster than 1")
+
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "scaling.txt").write_text("\n".join(lines) + "\n")
+    with open(out / "scaling.csv", "w") as fh:
+        fh.write("size,atoms,ns_per_atom_step\n")
+        fh.writelines(f"{k},{n[k]},{per[k]:.2f}\n" for k in sizes)
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.semilogx([n[k] for k in sizes], [per[k] for k in sizes], "o-")
+    ax.set_xlabel("atoms")
+    ax.set_ylabel("ns per atom-step")
+    ax.set_ylim(0, None)
+    fig.tight_layout()
+    fig.savefig(out / "scaling.png", dpi=110)
+    print("\n".join(lines))
+    print(f"wrote {out / 'scaling.txt'}, scaling.csv and scaling.png")
+
+
+if __name__ == "__main__":
+    main()
