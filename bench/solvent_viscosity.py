@@ -24,9 +24,10 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from dpdrot.decks import solvent_box  # noqa: E402
+from dpdrot.decks import lees_edwards, solvent_box  # noqa: E402
 from dpdrot import (Build, block_average, diffusion_coefficient, msd_multi_origin,  # noqa: E402
-                    parse_thermo, read_dump_frames, rpf_viscosity, run_deck)
+                    parse_thermo, read_dump_frames, rpf_viscosity, run_deck,
+                    shear_viscosity)
 
 DT = 0.005
 PAIR = "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
@@ -58,20 +59,9 @@ run {steps}
     return y, data[:, :, 3].mean(axis=0), per.mean(), per.std(ddof=1) / np.sqrt(nb)
 
 
-def lees_edwards(build, out, L, steps, integrator, rate):
-    deck = header(build.plugin, L, rate) + f"""fix 1 all {integrator}
-fix 2 all deform 1 xy erate {rate} remap v
-compute td all temp/deform
-compute p all pressure td
-thermo_style custom step c_td c_p[4]
-timestep {DT}
-thermo 10
-run {int(20 / DT)}
-run {steps}
-"""
-    th = parse_thermo(run_deck(deck, out).stdout)[-1]
-    s = block_average(th["c_p[4]"][1:], 20)
-    return -s.mean / rate, s.sem / rate
+def lees_edwards_run(build, out, L, steps, integrator, rate):
+    deck = header(build.plugin, L, rate) + lees_edwards(integrator, rate, DT, int(20 / DT), steps)
+    return shear_viscosity(parse_thermo(run_deck(deck, out).stdout)[-1], rate)
 
 
 def diffusion(build, out, L, integrator):
@@ -106,7 +96,7 @@ def main():
     for label, integ in (("spins free", "nve/sphere"), ("spins frozen", "nve")):
         y, v, eta_rpf, se_rpf = rpf(build, out / f"rpf_{integ.replace('/', '_')}", args.L,
                                     steps, integ, args.g)
-        eta_le, se_le = lees_edwards(build, out / f"le_{integ.replace('/', '_')}", args.L,
+        eta_le, se_le = lees_edwards_run(build, out / f"le_{integ.replace('/', '_')}", args.L,
                                      steps, integ, args.rate)
         D, se_D = diffusion(build, out / f"msd_{integ.replace('/', '_')}", args.L, integ)
         rse = 1.0 / (6 * np.pi * eta_rpf * D)

@@ -52,7 +52,7 @@ inline void copy3(double *dst, const double *src)
 
 FixMVVRot::FixMVVRot(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), lambda(0.5), inertia(0.4), dtv(0.0), dtf(0.0), dtl(0.0), rotate(true),
-    use_stored(false), stored_step(-1), fstore(nullptr)
+    use_stored(false), first_step(true), stored_step(-1), fstore(nullptr)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix mvv/rot requires atom_style sphere (per-atom radius, rmass, omega, "
@@ -153,6 +153,7 @@ void FixMVVRot::reset_dt()
 void FixMVVRot::setup(int /*vflag*/)
 {
   use_stored = (stored_step == update->ntimestep);
+  first_step = true;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -170,13 +171,20 @@ void FixMVVRot::initial_integrate(int /*vflag*/)
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
 
-  if (use_stored) {
+  // first step of a run: either continue from the stored forces, or store the ones
+  // setup computed; afterwards final_integrate keeps fstore equal to f and torque
+  if (first_step) {
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & groupbit) {
-        copy3(f[i], fstore[i]);
-        if (rotate) copy3(torque[i], fstore[i] + 3);
+        if (use_stored) {
+          copy3(f[i], fstore[i]);
+          if (rotate) copy3(torque[i], fstore[i] + 3);
+        } else {
+          copy3(fstore[i], f[i]);
+          if (rotate) copy3(fstore[i] + 3, torque[i]);
+        }
       }
-    use_stored = false;
+    first_step = use_stored = false;
   }
 
   const double dtlrotate = dtl / inertia;
@@ -190,13 +198,9 @@ void FixMVVRot::initial_integrate(int /*vflag*/)
       x[i][d] += dtv * vhalf;
       v[i][d] += dtlm * f[i][d];
     }
-    // keep F and T of this step: the correction (1/2 - lambda) dt F/m is applied
-    // in final_integrate, on whatever velocity the atom carries by then
-    copy3(fstore[i], f[i]);
-    if (rotate) {
-      kick(omega[i], dtlrotate / (radius[i] * radius[i] * rmass[i]), torque[i]);
-      copy3(fstore[i] + 3, torque[i]);
-    }
+    // fstore holds F and T of this step: the correction (1/2 - lambda) dt F/m is
+    // applied in final_integrate, on whatever velocity the atom carries by then
+    if (rotate) kick(omega[i], dtlrotate / (radius[i] * radius[i] * rmass[i]), torque[i]);
   }
 }
 

@@ -45,6 +45,7 @@ class FixMVVRot : public Fix {
   double dtv, dtf, dtl;
   bool rotate;         // integrate spins (off when no pair can exert a torque)
   bool use_stored;     // first step after a setup continues from the stored forces
+  bool first_step;     // the next initial_integrate is the first of a run
   bigint stored_step;  // timestep at which the stored forces were computed
 
   // per atom: force and torque of the last completed step. They give the

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from dpdrot import block_average, parse_thermo, read_pair_table, run_deck
-from dpdrot.decks import (GROUP_TEMPERATURES, MIXTURE_PAIRS, dump_positions, mixture,
-                          read_last_dump, solvent_box)
+from dpdrot.decks import (GROUP_TEMPERATURES, MIXTURE_PAIRS, SUSPENSION_TYPES, dump_positions,
+                          mixture, read_last_dump, solvent_box)
 
 SOLVENT = "pair_style dpd/rot 1.0 1.0 34387\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
 
@@ -43,11 +43,7 @@ create_box 2 box
 region ball sphere 0 0 0 2.8
 create_atoms 2 random 3 99 ball overlap 2.0 maxtry 1000
 create_atoms 1 random 240 2024 ball
-set type 1 diameter 0.54
-set type 1 mass 1.0
-set type 2 diameter 1.96
-set type 2 mass 10.0
-group sol type 1
+{SUSPENSION_TYPES}group sol type 1
 group col type 2
 velocity all create 1.0 4928 loop geom rot no mom yes
 velocity all ramp vy -1.0 1.0 x -2.8 2.8 sum yes

@@ -13,9 +13,9 @@ comparison is like for like. Agreement within 3.5 combined standard errors."""
 import numpy as np
 import pytest
 
-from dpdrot.decks import solvent_box
+from dpdrot.decks import lees_edwards, solvent_box
 from dpdrot import (block_average, diffusion_coefficient, msd_multi_origin, parse_thermo,
-                    read_dump_frames, run_deck)
+                    read_dump_frames, run_deck, shear_viscosity)
 
 L = 7.0
 NGROUPS = 8
@@ -46,19 +46,10 @@ run 5000
               for k in range(NGROUPS)]
     D, D_sem = np.mean(slopes), np.std(slopes, ddof=1) / np.sqrt(NGROUPS)
 
-    shear = header(build.plugin, True) + pair + f"""fix 1 all {integrator}
-fix 2 all deform 1 xy erate {RATE} remap v
-compute td all temp/deform
-compute p all pressure td
-thermo_style custom step c_td c_p[4]
-timestep {DT}
-thermo 10
-run 1000
-run 20000
-"""
-    th = parse_thermo(run_deck(shear, tmp_path / "shear").stdout)[-1]
-    pxy = block_average(th["c_p[4]"][1:], 20)
-    return D, D_sem, -pxy.mean / RATE, pxy.sem / RATE
+    shear = header(build.plugin, True) + pair + lees_edwards(integrator, RATE, DT, 1000, 20000)
+    eta, eta_sem = shear_viscosity(parse_thermo(run_deck(shear, tmp_path / "shear").stdout)[-1],
+                                   RATE)
+    return D, D_sem, eta, eta_sem
 
 
 CASES = {

@@ -5,4 +5,5 @@ from .runner import (Build, LammpsError, parse_thermo, read_dump_box,  # noqa: F
 from .stats import (BlockStats, block_average, diffusion_coefficient,  # noqa: F401
                     msd_multi_origin)
 from .structure import rdf  # noqa: F401
-from .flow import RPFFit, centre_fit, local_shear_rate, rpf_shear_stress, rpf_viscosity  # noqa: F401
+from .flow import (RPFFit, centre_fit, local_shear_rate, rpf_shear_stress,  # noqa: F401
+                   rpf_viscosity, shear_viscosity)

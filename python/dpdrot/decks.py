@@ -62,14 +62,35 @@ pair_coeff 2 2 exp/colloid 100.0 5.0 2.4
 """
 
 
+# radii and masses of solvent (type 1) and colloids (type 2)
+SUSPENSION_TYPES = """set type 1 diameter 0.54
+set type 1 mass 1.0
+set type 2 diameter 1.96
+set type 2 mass 10.0
+"""
+
+
+def lees_edwards(integrator, rate, dt, equil, steps, every=10):
+    """Lees-Edwards shear (fix deform xy remap v) with temp/deform and the pressure built
+    on it; thermo columns c_td and c_p[4] (P_xy) every `every` steps of the last run."""
+    return f"""fix 1 all {integrator}
+fix 2 all deform 1 xy erate {rate} remap v
+compute td all temp/deform
+compute p all pressure td
+thermo_style custom step c_td c_p[4]
+timestep {dt}
+thermo {every}
+run {equil}
+run {steps}
+"""
+
+
 def mixture(plugin, L=6.0, ncol=8, boundary="p p p", pairs=MIXTURE_PAIRS):
     # colloids first (kept apart), then solvent, then the solvent inside colloids removed
     colloids = f"create_atoms 2 random {ncol} 777 NULL overlap 2.2 maxtry 1000"
     deck = solvent_box(plugin, L=L, ntypes=2, boundary=boundary, extra_create=colloids,
                        velocities=False)
-    return deck + f"""set type 2 diameter 1.96
-set type 2 mass 10.0
-velocity all create 1.0 4928 loop geom
+    return deck + SUSPENSION_TYPES + f"""velocity all create 1.0 4928 loop geom
 group sol type 1
 group col type 2
 {pairs}delete_atoms overlap 0.9 sol col
