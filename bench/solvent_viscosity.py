@@ -4,7 +4,8 @@ reverse Poiseuille flow (velocity profile; Backer et al. 2005) and Lees-Edwards 
 (-<P_xy>/rate, LAMMPS's xy virial component, sum r_x F_y). Also D from the MSD and the
 Stokes-Einstein radius kT / (6 pi eta D).
 
-  /usr/bin/python3 bench/solvent_viscosity.py [--L 10] [--time 100] [--out DIR]
+  /usr/bin/python3 bench/solvent_viscosity.py [--L 10] [--time 100] [--dt 0.005]
+                                              [--free-only] [--out DIR]
 
 With free spins the two methods must agree; with frozen spins (fix nve: omega stays 0)
 the noncentral forces make the virial asymmetric and -P_xy/rate is not the momentum
@@ -24,60 +25,10 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from dpdrot.decks import lees_edwards, solvent_box  # noqa: E402
-from dpdrot import (Build, block_average, diffusion_coefficient, msd_multi_origin,  # noqa: E402
-                    parse_thermo, read_dump_frames, rpf_viscosity, run_deck,
-                    shear_viscosity)
+from dpdrot import Build  # noqa: E402
+from dpdrot.solvent import diffusion, lees_edwards_run, rpf  # noqa: E402
 
-DT = 0.005
-PAIR = "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
-
-
-def header(plugin, L, rate=None):
-    return solvent_box(plugin, L=L, seed=8191, shear_rate=rate) + PAIR
-
-
-def rpf(build, out, L, steps, integrator, g):
-    nbins = 40
-    deck = header(build.plugin, L) + f"""fix 1 all {integrator}
-variable fx atom mass*{g}*(2*(y<{L / 2})-1)
-fix 2 all addforce v_fx 0.0 0.0
-compute layers all chunk/atom bin/1d y lower {1.0 / nbins} units reduced
-timestep {DT}
-run {int(20 / DT)}
-fix prof all ave/chunk 10 100 1000 layers vx file profile.txt
-run {steps}
-"""
-    run_deck(deck, out)
-    rows = [l.split() for l in (out / "profile.txt").read_text().splitlines()
-            if not l.startswith("#")]
-    data = np.array([[float(v) for v in r] for r in rows if len(r) == 4]).reshape(-1, nbins, 4)
-    y = data[0, :, 1] * L
-    etas = [rpf_viscosity(y, blk[:, 3], L, 3.0, g).eta for blk in data]
-    nb = 10
-    per = np.array(etas[: len(etas) // nb * nb]).reshape(nb, -1).mean(axis=1)
-    return y, data[:, :, 3].mean(axis=0), per.mean(), per.std(ddof=1) / np.sqrt(nb)
-
-
-def lees_edwards_run(build, out, L, steps, integrator, rate):
-    deck = header(build.plugin, L, rate) + lees_edwards(integrator, rate, DT, int(20 / DT), steps)
-    return shear_viscosity(parse_thermo(run_deck(deck, out).stdout)[-1], rate)
-
-
-def diffusion(build, out, L, integrator):
-    deck = header(build.plugin, L) + f"""fix 1 all {integrator}
-timestep {DT}
-run 1000
-dump u all custom 20 traj.dump id xu yu zu
-dump_modify u sort id
-run 10000
-"""
-    run_deck(deck, out)
-    x = read_dump_frames(out / "traj.dump", ["xu", "yu", "zu"])
-    lags, msd = msd_multi_origin(x, 100)
-    t = lags * 20 * DT
-    slopes = [diffusion_coefficient(t, msd[:, k::8].mean(axis=1), fit_from=2.0) for k in range(8)]
-    return np.mean(slopes), np.std(slopes, ddof=1) / np.sqrt(8)
+DT = 0.005   # default time step; --dt changes it
 
 
 def main():
@@ -86,19 +37,22 @@ def main():
     ap.add_argument("--time", type=float, default=100.0)
     ap.add_argument("--g", type=float, default=0.3)
     ap.add_argument("--rate", type=float, default=0.5)
+    ap.add_argument("--dt", type=float, default=DT)
+    ap.add_argument("--free-only", action="store_true", help="skip the frozen-spin case")
     ap.add_argument("--out", default=str(REPO / "build/bench/solvent_viscosity"))
     args = ap.parse_args()
     build = Build.find()
     out = Path(args.out)
-    steps = int(args.time / DT)
+    steps = int(args.time / args.dt)
     rows = []
     fig, ax = plt.subplots(figsize=(6, 4))
-    for label, integ in (("spins free", "nve/sphere"), ("spins frozen", "nve")):
+    cases = (("spins free", "nve/sphere"), ("spins frozen", "nve"))
+    for label, integ in cases[:1] if args.free_only else cases:
         y, v, eta_rpf, se_rpf = rpf(build, out / f"rpf_{integ.replace('/', '_')}", args.L,
-                                    steps, integ, args.g)
+                                    steps, integ, args.g, args.dt)
         eta_le, se_le = lees_edwards_run(build, out / f"le_{integ.replace('/', '_')}", args.L,
-                                     steps, integ, args.rate)
-        D, se_D = diffusion(build, out / f"msd_{integ.replace('/', '_')}", args.L, integ)
+                                     steps, integ, args.rate, args.dt)
+        D, se_D = diffusion(build, out / f"msd_{integ.replace('/', '_')}", args.L, integ, args.dt)
         rse = 1.0 / (6 * np.pi * eta_rpf * D)
         rse_se = rse * np.hypot(se_rpf / eta_rpf, se_D / D)
         rows.append((label, eta_rpf, se_rpf, eta_le, se_le, D, se_D, rse, rse_se))

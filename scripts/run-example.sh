@@ -16,6 +16,6 @@ cd "$out"
 launch=()
 if [ "$np" -gt 1 ]; then launch=(mpirun --allow-run-as-root --oversubscribe -np "$np"); fi
 ${launch[@]+"${launch[@]}"} "$build/lmp" -in "$deck" -var mode "$mode" \
-  -var potentials "$top/potentials" -log log.lammps -screen none \
+  -var potentials "$top/potentials" -var examples "$top/examples" -log log.lammps -screen none \
   || { echo "LAMMPS failed; see $out/log.lammps" >&2; grep -m1 ERROR log.lammps >&2 || true; exit 1; }
 /usr/bin/python3 "$ex/analyze.py" "$out" "$mode"

@@ -91,3 +91,65 @@ def test_local_shear_rate_and_stress():
     r, rate = local_shear_rate(y, 0.3 * y**2, spacing=0.1)
     assert np.allclose(rate, 0.6 * r, rtol=1e-6, atol=1e-6)
     assert np.allclose(rpf_shear_stress([0.0, 2.5, 5.0, 7.5], 10.0, 3.0, 0.1), [0.75, 0.0, 0.75, 0.0])
+
+
+def test_fix_output_readers(tmp_path):
+    from dpdrot.runner import read_ave_chunk, read_ave_time
+    (tmp_path / "t.dat").write_text("# Time-averaged data for fix a\n# TimeStep c_x c_y\n"
+                                    "100 1.5 2\n200 2.5 3\n")
+    names, data = read_ave_time(tmp_path / "t.dat")
+    assert names == ["TimeStep", "c_x", "c_y"] and data.shape == (2, 3) and data[1, 1] == 2.5
+    (tmp_path / "c.dat").write_text(
+        "# Chunk-averaged data for fix d and group all\n# Timestep Number-of-chunks Total-count\n"
+        "# Chunk Coord1 Ncount density/number\n"
+        "10 2 5\n  1 0.5 2 1.0\n  2 1.5 3 2.0\n20 2 5\n  1 0.5 1 3.0\n  2 1.5 4 4.0\n")
+    steps, names, data = read_ave_chunk(tmp_path / "c.dat")
+    assert list(steps) == [10, 20] and names[-1] == "density/number"
+    assert data.shape == (2, 2, 4) and data[1, 1, 3] == 4.0
+
+
+def test_hydrodynamic_references():
+    from dpdrot.hydro import (drag_radius, hasimoto_factor, stokes_einstein_radius,
+                              torque_radius, unbounded_diffusion)
+    eta = 3.6
+    assert hasimoto_factor(1.0, 1e6) == pytest.approx(1.0, abs=1e-4)
+    # leading periodic correction: K ~ 1 + 1.7601 c^(1/3) = 1 + 2.837 R / L
+    assert hasimoto_factor(0.1, 100.0) - 1 == pytest.approx(2.837 * 0.1 / 100, rel=0.01)
+    for L in (8.0, 12.0, None):
+        K = 1.0 if L is None else hasimoto_factor(0.98, L)
+        assert drag_radius(6 * np.pi * eta * 0.98 * K, eta, L) == pytest.approx(0.98, rel=1e-9)
+    assert torque_radius(8 * np.pi * eta * 0.98**3, eta) == pytest.approx(0.98)
+    # Yeh-Hummer and Hasimoto agree to leading order: kT/(6 pi eta R K) + xi kT/(6 pi eta L)
+    L = 50.0
+    d_box = 1 / (6 * np.pi * eta * 0.98 * hasimoto_factor(0.98, L))
+    assert unbounded_diffusion(d_box, eta, L) == pytest.approx(1 / (6 * np.pi * eta * 0.98),
+                                                               rel=2e-3)
+    assert stokes_einstein_radius(1 / (6 * np.pi * eta * 0.98), eta) == pytest.approx(0.98)
+
+
+def test_hard_sphere_contact_and_first_peak():
+    from dpdrot.structure import carnahan_starling_contact, first_peak
+    assert carnahan_starling_contact(0.0) == 1.0
+    assert carnahan_starling_contact(0.3) == pytest.approx(0.85 / 0.7**3)
+    r = np.linspace(0, 5, 501)
+    rng = np.random.default_rng(4)
+    g = np.where(r < 2, 0.0, 1 + 1.5 * np.exp(-(r - 2.05) ** 2 / 0.01)) + rng.normal(0, 0.02, r.size)
+    g[r < 2] = 0
+    pos, height = first_peak(r, g, r_min=1.0, window=0.3)
+    assert pos == pytest.approx(2.05, abs=0.03) and height == pytest.approx(2.5, abs=0.08)
+
+
+def test_plane_pair_distribution_of_ideal_gas_and_of_a_lattice():
+    from dpdrot.structure import plane_pair_distribution
+    rng = np.random.default_rng(5)
+    box = np.array([10.0, 10.0, 10.0])
+    frames = rng.uniform(0, 10, size=(20, 400, 3))
+    c, g = plane_pair_distribution(frames, box, "xy", 0.5, 3.0, 6)
+    assert g.mean() == pytest.approx(1.0, rel=0.03) and g.std() < 0.15
+    # a square lattice of spacing 2 in x and y (z constant): peaks at (+-2, 0), (0, +-2)
+    grid = np.stack(np.meshgrid(np.arange(0, 10, 2.0), np.arange(0, 10, 2.0), [5.0]),
+                    -1).reshape(-1, 3)
+    c, g = plane_pair_distribution(grid[None], box, "xy", 0.5, 3.25, 13)   # centres on 0.5 k
+    at = lambda u, v: g[np.argmin(abs(c - u)), np.argmin(abs(c - v))]
+    assert at(2, 0) > 0 and at(0, -2) > 0 and at(2, 2) > 0 and at(-2, -2) > 0
+    assert at(1, 1) == 0 and at(0, 0) == 0 and at(1, 0) == 0 and at(3, 0) == 0

@@ -39,3 +39,80 @@ def test_fig01_forces(build, tmp_path):
     # the exponential laws fall faster than the linear one at mid range
     mid = lambda name: np.interp(0.3, *np.array(by_pair[name]).T)
     assert mid("cs") < mid("ss") and mid("cc") < mid("ss")
+
+
+def potential_value(name, path=REPO / "potentials/suspension.lmp"):
+    """The default of an index variable of the calibrated parameter set."""
+    for line in path.read_text().splitlines():
+        parts = line.split()
+        if parts[:2] == ["variable", name] and parts[2] == "index":
+            return float(parts[3])
+    raise KeyError(name)
+
+
+def run_example(name, tmp_path, mode="quick", nprocs="2", timeout=900):
+    env = dict(os.environ, DPDROT_OUT=str(tmp_path))
+    proc = subprocess.run(["bash", str(REPO / f"examples/{name}/run.sh"), mode, nprocs],
+                          env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                          timeout=timeout)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    print(proc.stdout)
+    return proc.stdout
+
+
+def test_fig02_solvation(build, tmp_path):
+    out = run_example("fig02-solvation", tmp_path)
+    assert (tmp_path / "fig02.png").stat().st_size > 10000
+    data = np.loadtxt(tmp_path / "fig02.csv", delimiter=",", skiprows=1)
+    r, rho, err, rel = data.T
+    far = (r > 3.0) & (r < 4.0)
+    bulk, bulk_se = rho[far].mean(), rho[far].std(ddof=1) / np.sqrt(far.sum())
+    # the solvent is at the set density far from the colloid (deletion left density 3)
+    assert abs(bulk - 3.0) < 0.05 + 4 * bulk_se, out
+    # impenetrable core, and a solvation layer denser than bulk by many standard errors
+    assert rel[r < 0.6].max() < 0.01
+    k = np.argmax(rho)
+    assert rho[k] - bulk > 5 * np.hypot(err[k], bulk_se) and rho[k] > 1.1 * bulk
+    # the half-bulk radius: at or inside the colloid radius (no depletion at contact),
+    # beyond the solvent-free core the builder uses
+    r_half = np.interp(0.5 * bulk, rho[r < r[k]], r[r < r[k]])
+    assert potential_value("r_excl") - 0.05 < r_half <= 0.98 + 0.02, r_half
+
+
+def test_fig03_colloid_rdf(build, tmp_path):
+    out = run_example("fig03-colloid-rdf", tmp_path)
+    assert (tmp_path / "fig03.png").stat().st_size > 10000
+    data = np.loadtxt(tmp_path / "fig03.csv", delimiter=",", skiprows=1)
+    phis = np.unique(data[:, 0])
+    assert len(phis) == 3
+    peaks = []
+    for phi in phis:
+        x, g = data[data[:, 0] == phi, 1], data[data[:, 0] == phi, 2]
+        assert g[x < 1.8].max() == 0.0           # colloids never overlap
+        near = (x > 1.8) & (x < 2.6)
+        peaks.append(g[near].max())
+        # no clustering: the contact peak is not far above the hard-sphere value
+        from dpdrot.structure import carnahan_starling_contact
+        assert g[near].max() < 1.6 * carnahan_starling_contact(phi) + 0.5, (phi, out)
+    assert peaks[0] < peaks[1] < peaks[2], peaks
+
+
+def test_calibration_quick(build, tmp_path):
+    """Single-colloid hydrodynamics with the calibrated set (short runs, wide errors):
+    drag within 5 % and torque within 10 % of Stokes's values for R = 0.98, beyond 3
+    standard errors; no torque at all without shear friction; RPF and Lees-Edwards
+    viscosities agree."""
+    out = run_example("calibration", tmp_path)
+    rows = {}
+    for line in (tmp_path / "calibration.csv").read_text().splitlines()[1:]:
+        q, rc, v, e = line.split(",")
+        rows[q] = (float(v), float(e) if e else 0.0)
+    drag, drag_se = rows["drag_ratio"]
+    torque, torque_se = rows["torque_ratio"]
+    assert abs(drag - 1) < 0.05 + 3 * drag_se, out
+    assert abs(torque - 1) < 0.10 + 3 * torque_se, out
+    assert drag_se < 0.15 and torque_se < 0.1
+    assert rows["torque_standard"] == (0.0, 0.0)
+    (rpf, rpf_se), (le, le_se) = rows["eta_s_rpf"], rows["eta_s_le"]
+    assert abs(rpf - le) < 3 * np.hypot(rpf_se, le_se), out
+    assert rows["D0"][0] > 0 and (tmp_path / "calibration.png").stat().st_size > 10000

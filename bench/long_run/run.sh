@@ -9,7 +9,7 @@ out=${DPDROT_OUT:-$top/build/bench/long_run}
 kill_after=${KILL_AFTER:-50000}
 rm -rf "$out"; mkdir -p "$out"; cd "$out"
 lmp="$top/build/lmp"
-"$lmp" -in "$here/in.long" -var potentials "$top/potentials" -log start.log -screen none &
+"$lmp" -in "$here/in.long" -var potentials "$top/potentials" -var examples "$top/examples" -log start.log -screen none &
 pid=$!
 # kill it once the restart at kill_after exists (and a little more has run)
 while [ ! -f "long.restart.$kill_after" ]; do sleep 2; kill -0 $pid 2>/dev/null || break; done
@@ -19,5 +19,5 @@ wait $pid 2>/dev/null || true
 last=$(ls long.restart.* | sort -t. -k3 -n | tail -1)
 echo "killed after $last; resuming" > summary.txt
 "$lmp" -in "$here/in.long" -var stage resume -var restart "$last" \
-  -var potentials "$top/potentials" -log resume.log -screen none
+  -var potentials "$top/potentials" -var examples "$top/examples" -log resume.log -screen none
 /usr/bin/python3 "$here/summarize.py" start.log resume.log | tee -a summary.txt

@@ -20,7 +20,7 @@ REPO = Path(__file__).resolve().parents[2]
 
 
 def pair_coeffs(potential_file):
-    """{(i, j): (a, rc, b or None)} from the pair_coeff lines of a parameter set."""
+    """{(i, j): (a, rc, b or None)} from the pair_coeff lines of a write_coeff file."""
     out = {}
     for line in Path(potential_file).read_text().splitlines():
         parts = line.split("#")[0].split()
@@ -32,9 +32,9 @@ def pair_coeffs(potential_file):
     return out
 
 
-def main(run_dir=".", mode="quick", potential="suspension_provisional.lmp"):
+def main(run_dir=".", mode="quick"):
     run = Path(run_dir)
-    coeffs = pair_coeffs(REPO / "potentials" / potential)
+    coeffs = pair_coeffs(run / "coefficients.lmp")
     fig, ax = plt.subplots(figsize=(5, 4))
     rows = []
     print("Figure 1: conservative forces (pair_write) against the analytic laws")

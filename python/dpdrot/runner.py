@@ -151,3 +151,37 @@ def read_pair_table(path, keyword=None):
         raise ValueError(f"no pair_write table in {path}")
     data = np.array(sections[keyword if keyword else name])
     return data[:, 0], data[:, 1], data[:, 2]
+
+
+def read_ave_time(path):
+    """(columns, data) of a scalar/vector `fix ave/time` file: the column names from its
+    last comment line and one row per output step."""
+    names, rows = [], []
+    for line in Path(path).read_text().splitlines():
+        if line.startswith("#"):
+            names = line[1:].split()
+        elif line.strip():
+            rows.append([float(p) for p in line.split()])
+    if not rows:
+        raise ValueError(f"no data rows in {path}")
+    return names, np.array(rows)
+
+
+def read_ave_chunk(path):
+    """(steps, columns, data) of a `fix ave/chunk` file; data has shape
+    (outputs, chunks, columns) with the column names of its third comment line."""
+    lines = Path(path).read_text().splitlines()
+    comments = [l for l in lines if l.startswith("#")]
+    if len(comments) < 3:
+        raise ValueError(f"{path} is not a fix ave/chunk file")
+    names = comments[2][1:].split()
+    steps, frames, i = [], [], 0
+    body = [l for l in lines if not l.startswith("#") and l.strip()]
+    while i < len(body):
+        head = body[i].split()
+        step, nchunk = int(head[0]), int(head[1])
+        block = np.array([body[i + 1 + k].split() for k in range(nchunk)], dtype=float)
+        steps.append(step)
+        frames.append(block)
+        i += nchunk + 1
+    return np.array(steps), names, np.array(frames)
