@@ -220,6 +220,109 @@ inline void evaluate_pair_kind(int kind, const PairCoeffs &c, const PairState &p
 
 inline bool kind_has_shear(int kind) { return (kind & 1) != 0; }
 
+// Conservative part only, for pairs whose friction and noise another integrator
+// handles (fix shardlow/rot): F^C e_ij, no torque.
+template <bool ENERGY>
+inline void evaluate_conservative_kind(int kind, const PairCoeffs &c, const PairState &p,
+                                       PairResult &out)
+{
+  const double r = std::sqrt(p.rsq);
+  const double wd = 1.0 - r * c.rcinv;
+  double energy = 0.0;
+  const int cons = kind / (2 * ENV_COUNT);
+  double fc = 0.0;
+  if (cons == CONS_LINEAR) fc = conservative<CONS_LINEAR, ENERGY>(c, r, wd, energy);
+  else if (cons == CONS_EXP) fc = conservative<CONS_EXP, ENERGY>(c, r, wd, energy);
+  const double scale = fc / r;
+  out.f[0] = scale * p.del[0];
+  out.f[1] = scale * p.del[1];
+  out.f[2] = scale * p.del[2];
+  out.energy = energy;
+}
+
+// Inverse masses and inverse moments of inertia of the two particles of a pair.
+struct PairInertia {
+  double inv_mi, inv_mj;
+  double inv_Ii, inv_Ij;
+};
+
+// Exact update of one pair's friction and noise over a step dt (Shardlow splitting,
+// fix shardlow/rot), derived here: the impulse J on i (-J on j) changes v_i, v_j by
+// +-J/m and W_i, W_j by -lam r_ij x J / I, so the relative surface velocity
+// u = v_ij + r_ij x (lam_ij W_i + lam_ji W_j) has a central mode (inverse mass
+// mu_par = 1/m_i + 1/m_j) and two tangential ones (mu_perp = mu_par +
+// r^2 (lam_ij^2/I_i + lam_ji^2/I_j)), each an Ornstein-Uhlenbeck process with rate
+// k = gamma f^2 mu and stationary variance kT mu. Its exact solution over dt,
+//   u' = e^(-k dt) u + sqrt(kT mu (1 - e^(-2 k dt))) xi,
+// gives J = (u'_par - u_par)/mu_par e + (u'_perp - u_perp)/mu_perp. Uses del, rsq, dv,
+// wi, wj, lam_ij, lam_ji, xi_par, xi of p (noise_scale is not used). Returns false if
+// the pair carries no friction.
+template <int ENV, bool SHEAR>
+inline bool exact_pair_impulse(const PairCoeffs &c, double kT, double dt, const PairState &p,
+                               const PairInertia &m, double J[3])
+{
+  const double r = std::sqrt(p.rsq);
+  const double rinv = 1.0 / r;
+  const double ex = p.del[0] * rinv, ey = p.del[1] * rinv, ez = p.del[2] * rinv;
+  double f, f2;
+  envelope<ENV>(1.0 - r * c.rcinv, c.s, f, f2);
+  (void) f;
+
+  const double mu_par = m.inv_mi + m.inv_mj;
+  const double upar = p.dv[0] * ex + p.dv[1] * ey + p.dv[2] * ez;
+  const double kpar_dt = c.gammaC * f2 * mu_par * dt;
+  // expm1 keeps u' - u accurate when k dt is small
+  const double dpar = std::expm1(-kpar_dt) * upar +
+      std::sqrt(-kT * mu_par * std::expm1(-2.0 * kpar_dt)) * p.xi_par;
+  const double jpar = dpar / mu_par;
+  J[0] = jpar * ex;
+  J[1] = jpar * ey;
+  J[2] = jpar * ez;
+
+  if (SHEAR) {
+    const double wx = p.lam_ij * p.wi[0] + p.lam_ji * p.wj[0];
+    const double wy = p.lam_ij * p.wi[1] + p.lam_ji * p.wj[1];
+    const double wz = p.lam_ij * p.wi[2] + p.lam_ji * p.wj[2];
+    const double ux = p.dv[0] - upar * ex + (p.del[1] * wz - p.del[2] * wy);
+    const double uy = p.dv[1] - upar * ey + (p.del[2] * wx - p.del[0] * wz);
+    const double uz = p.dv[2] - upar * ez + (p.del[0] * wy - p.del[1] * wx);
+    const double mu_perp = mu_par +
+        p.rsq * (p.lam_ij * p.lam_ij * m.inv_Ii + p.lam_ji * p.lam_ji * m.inv_Ij);
+    const double kperp_dt = c.gammaS * f2 * mu_perp * dt;
+    const double decay = std::expm1(-kperp_dt);
+    const double amp = std::sqrt(-kT * mu_perp * std::expm1(-2.0 * kperp_dt));
+    const double xin = p.xi[0] * ex + p.xi[1] * ey + p.xi[2] * ez;
+    const double inv_mu = 1.0 / mu_perp;
+    J[0] += (decay * ux + amp * (p.xi[0] - xin * ex)) * inv_mu;
+    J[1] += (decay * uy + amp * (p.xi[1] - xin * ey)) * inv_mu;
+    J[2] += (decay * uz + amp * (p.xi[2] - xin * ez)) * inv_mu;
+  }
+  return c.gammaC > 0.0 || (SHEAR && c.gammaS > 0.0);
+}
+
+// The exact update dispatched on a kernel kind (its envelope and shear flag).
+inline bool exact_pair_impulse_kind(int kind, const PairCoeffs &c, double kT, double dt,
+                                    const PairState &p, const PairInertia &m, double J[3])
+{
+  const int env = (kind / 2) % ENV_COUNT;
+  const bool shear = kind_has_shear(kind);
+  J[0] = J[1] = J[2] = 0.0;
+#define DPDROT_EXACT(ENV)                                                           \
+  case ENV:                                                                         \
+    return shear ? exact_pair_impulse<ENV, true>(c, kT, dt, p, m, J)                \
+                 : exact_pair_impulse<ENV, false>(c, kT, dt, p, m, J);
+  switch (env) {
+    DPDROT_EXACT(ENV_ONE)
+    DPDROT_EXACT(ENV_HALF)
+    DPDROT_EXACT(ENV_QUARTER)
+    DPDROT_EXACT(ENV_GENERAL)
+    default:
+      break;
+  }
+#undef DPDROT_EXACT
+  return false;
+}
+
 }    // namespace DPDRot
 
 #endif

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "fix_mvv_rot.h"
+#include "fix_shardlow_rot.h"
 #include "pair_dpd_rot.h"
 #include "pair_exp_colloid.h"
 #ifdef DPDROT_HAVE_OPENMP
@@ -53,6 +54,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "fix", "mvv/rot",
                  "modified velocity Verlet with spins, Lees-Edwards safe (DPD-ROT)",
                  (void *) &make_fix<FixMVVRot>);
+  register_style(reg, lmp, handle, "fix", "shardlow/rot",
+                 "exact pairwise friction and noise for dpd/rot, Shardlow splitting (DPD-ROT)",
+                 (void *) &make_fix<FixShardlowRot>);
 #ifdef DPDROT_HAVE_OPENMP
   register_style(reg, lmp, handle, "pair", "dpd/rot/omp",
                  "rotational DPD, OpenMP version (DPD-ROT)", (void *) &make_pair<PairDPDRotOMP>);

@@ -20,6 +20,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -242,6 +243,13 @@ void PairDPDRot::init_style()
                         "got {}", force->special_lj[k]);
   neighbor->add_request(this);
   box_checked = false;
+  // under fix shardlow/rot the fix integrates friction and noise exactly
+  conservative_only = !modify->get_fix_by_style("^shardlow/rot").empty();
+}
+
+int PairDPDRot::atom_ntypes() const
+{
+  return atom->ntypes;
 }
 
 /* ----------------------------------------------------------------------

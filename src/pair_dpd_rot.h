@@ -43,7 +43,7 @@ class PairDPDRot : public Pair {
   // Pair loop over ilist[iifrom..iito), shared by the serial and OpenMP styles:
   // forces and torques go to f/torque, tally(i, j, evdwl, fx, fy, fz, dx, dy, dz)
   // books energy and virial.
-  template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int NOISE, class Tally>
+  template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int NOISE, int DISSIPATIVE, class Tally>
   void eval_range(int iifrom, int iito, double **f, double **torque, Tally &&tally);
   // picks the eval_range specialisation from evflag, eflag_either, newton and noise
   template <class Tally>
@@ -52,6 +52,17 @@ class PairDPDRot : public Pair {
   // true if any type pair carries shear friction (torques possible)
   bool any_shear() const;
   bool pair_has_shear(int itype, int jtype) const;
+
+  // for fix shardlow/rot, which integrates the friction and noise of every pair
+  // exactly while this style computes only the conservative forces
+  bool conservative_only = false;
+  const DPDRot::PairCoeffs &pair_coeffs(int itype, int jtype) const
+  {
+    return coeffs[itype * (atom_ntypes() + 1) + jtype];
+  }
+  int pair_kind(int itype, int jtype) const { return kinds[itype * (atom_ntypes() + 1) + jtype]; }
+  double kT() const { return temperature; }
+  int noise_seed() const { return seed; }
 
  protected:
   double temperature, cut_global;
@@ -73,6 +84,7 @@ class PairDPDRot : public Pair {
   void coeffs_to_kernel(int i, int j);
   void check_periodic_images();
   void check_finite_forces() const;
+  int atom_ntypes() const;
 };
 
 }    // namespace LAMMPS_NS

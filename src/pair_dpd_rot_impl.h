@@ -1,7 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    DPD-ROT: the dpd/rot pair loop, shared by dpd/rot and dpd/rot/omp.
-   Templated on EVFLAG/EFLAG/NEWTON_PAIR (as LAMMPS's OPT package) and on the
-   noise kind; the per-pair physics is dispatched by type pair to inlined
+   Templated on EVFLAG/EFLAG/NEWTON_PAIR (as LAMMPS's OPT package), on the
+   noise kind, and on DISSIPATIVE (0 under fix shardlow/rot: conservative forces only); the per-pair physics is dispatched by type pair to inlined
    specialisations of DPDRot::evaluate_pair.
 ------------------------------------------------------------------------- */
 
@@ -19,7 +19,7 @@
 
 namespace LAMMPS_NS {
 
-template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int NOISE, class Tally>
+template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int NOISE, int DISSIPATIVE, class Tally>
 void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, Tally &&tally)
 {
   // particles closer than this have no direction: DPD lets them pass through
@@ -71,24 +71,28 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
       if (ps.rsq >= cutsq_row[jtype] || ps.rsq < RSQ_MIN) continue;
 
       const int kind = kind_row[jtype];
-      const bool shear = DPDRot::kind_has_shear(kind);
-      ps.dv[0] = v[i][0] - v[j][0];
-      ps.dv[1] = v[i][1] - v[j][1];
-      ps.dv[2] = v[i][2] - v[j][2];
-      if (shear) {
-        ps.wi[0] = omega[i][0];
-        ps.wi[1] = omega[i][1];
-        ps.wi[2] = omega[i][2];
-        ps.wj[0] = omega[j][0];
-        ps.wj[1] = omega[j][1];
-        ps.wj[2] = omega[j][2];
-        ps.lam_ij = DPDRot::lambda_weight(radi, radius[j]);
-        ps.lam_ji = 1.0 - ps.lam_ij;
-        noise.draw<NOISE, true>(step, tagi, tag[j], ps.xi_par, ps.xi);
+      const bool shear = DISSIPATIVE && DPDRot::kind_has_shear(kind);
+      if (!DISSIPATIVE) {
+        DPDRot::evaluate_conservative_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
       } else {
-        noise.draw<NOISE, false>(step, tagi, tag[j], ps.xi_par, ps.xi);
+        ps.dv[0] = v[i][0] - v[j][0];
+        ps.dv[1] = v[i][1] - v[j][1];
+        ps.dv[2] = v[i][2] - v[j][2];
+        if (shear) {
+          ps.wi[0] = omega[i][0];
+          ps.wi[1] = omega[i][1];
+          ps.wi[2] = omega[i][2];
+          ps.wj[0] = omega[j][0];
+          ps.wj[1] = omega[j][1];
+          ps.wj[2] = omega[j][2];
+          ps.lam_ij = DPDRot::lambda_weight(radi, radius[j]);
+          ps.lam_ji = 1.0 - ps.lam_ij;
+          noise.draw<NOISE, true>(step, tagi, tag[j], ps.xi_par, ps.xi);
+        } else {
+          noise.draw<NOISE, false>(step, tagi, tag[j], ps.xi_par, ps.xi);
+        }
+        DPDRot::evaluate_pair_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
       }
-      DPDRot::evaluate_pair_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
 
       fi0 += res.f[0];
       fi1 += res.f[1];
@@ -126,9 +130,11 @@ void PairDPDRot::eval_dispatch(int iifrom, int iito, double **f, double **torque
 {
   const bool gauss = noise_kind == DPDRot::NOISE_GAUSSIAN;
   const bool newton = force->newton_pair != 0;
-#define DPDROT_EVAL(EV, E, NP)                                                          \
-  (gauss ? eval_range<EV, E, NP, DPDRot::NOISE_GAUSSIAN>(iifrom, iito, f, torque, tally) \
-         : eval_range<EV, E, NP, DPDRot::NOISE_UNIFORM>(iifrom, iito, f, torque, tally))
+#define DPDROT_EVAL(EV, E, NP)                                                             \
+  (conservative_only                                                                       \
+       ? eval_range<EV, E, NP, DPDRot::NOISE_GAUSSIAN, 0>(iifrom, iito, f, torque, tally)  \
+       : gauss ? eval_range<EV, E, NP, DPDRot::NOISE_GAUSSIAN, 1>(iifrom, iito, f, torque, tally) \
+               : eval_range<EV, E, NP, DPDRot::NOISE_UNIFORM, 1>(iifrom, iito, f, torque, tally))
   if (evflag) {
     if (eflag_either) {
       if (newton) DPDROT_EVAL(1, 1, 1);

@@ -128,6 +128,20 @@ CASES = [
     ("mvv_lambda_negative", ROT_OK + "fix 1 all mvv/rot lambda -0.65\n",
      "lambda -0.65 must be in (0, 1]"),
     ("mvv_group_missing", ROT_OK + "fix 1 colloids mvv/rot\n", "Could not find fix group ID"),
+    # --- fix shardlow/rot
+    ("shardlow_wrong_atom_style", box("atomic") + "pair_style dpd 1.0 1.0 1\n"
+     "pair_coeff * * 25 4.5\nfix s all shardlow/rot\n", "requires atom_style sphere"),
+    ("shardlow_without_dpd_rot", SPHERE + "pair_style dpd 1.0 1.0 1\npair_coeff * * 25 4.5\n"
+     "fix s all shardlow/rot\nfix 1 all nve/sphere\n", "requires pair_style dpd/rot"),
+    ("shardlow_after_integrator", ROT_OK + "fix 1 all nve/sphere\nfix s all shardlow/rot\n",
+     "must be defined before the integrator fix 1"),
+    ("shardlow_unknown_keyword", ROT_OK + "fix s all shardlow/rot spin on\n",
+     "Unknown fix shardlow/rot keyword: spin"),
+    ("shardlow_inertia_zero", ROT_OK + "fix s all shardlow/rot inertia 0\n",
+     "inertia factor must be > 0, got 0"),
+    ("shardlow_inertia_missing", ROT_OK + "fix s all shardlow/rot inertia\n", "missing argument"),
+    ("shardlow_box_too_small", box(L=2.5) + ROT + ROT_COEFF + "fix s all shardlow/rot\n"
+     "fix 1 all nve/sphere\n", "at least 2 (cutoff + skin) = 2.6, found 2.5 along x"),
 ]
 
 

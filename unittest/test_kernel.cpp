@@ -369,3 +369,173 @@ TEST(Noise, GaussianDistribution)
     EXPECT_NEAR(tail(c), expect, 5.0 * std::sqrt(expect / m)) << c;
   }
 }
+
+// ---------------------------------------------------------------------------
+// Exact pair update (fix shardlow/rot): the impulse J changes v by +-J/m and the
+// spins by -lam r x J / I. Checked here on two rigid spheres, written out with Eigen.
+
+namespace {
+
+struct TwoSpheres {
+  double mi, mj, Ii, Ij, lam_ij;
+  Vector3d vi, vj, wi, wj;
+
+  void apply(const Vector3d &del, const Vector3d &J)
+  {
+    vi += J / mi;
+    vj -= J / mj;
+    wi -= lam_ij * del.cross(J) / Ii;
+    wj -= (1.0 - lam_ij) * del.cross(J) / Ij;
+  }
+  // relative surface velocity u = v_ij + r_ij x (lam_ij W_i + lam_ji W_j)
+  Vector3d u(const Vector3d &del) const
+  {
+    return (vi - vj) + del.cross(lam_ij * wi + (1.0 - lam_ij) * wj);
+  }
+};
+
+PairState pair_state(const Vector3d &del, const TwoSpheres &b, const double xi_par,
+                     const Vector3d &xi)
+{
+  PairState p;
+  for (int d = 0; d < 3; d++) {
+    p.del[d] = del[d];
+    p.dv[d] = b.vi[d] - b.vj[d];
+    p.wi[d] = b.wi[d];
+    p.wj[d] = b.wj[d];
+    p.xi[d] = xi[d];
+  }
+  p.rsq = del.squaredNorm();
+  p.lam_ij = b.lam_ij;
+  p.lam_ji = 1.0 - b.lam_ij;
+  p.xi_par = xi_par;
+  p.noise_scale = 0.0;
+  return p;
+}
+
+}    // namespace
+
+TEST(ExactPairUpdate, ModeVariancesMomentumAndAngularMomentum)
+{
+  // a solvent (R 0.27, m 1) and a colloid (R 0.98, m 11.8) with the paper's frictions
+  PairCoeffs c;
+  c.gammaC = 500.0;
+  c.gammaS = 1800.0;
+  c.s = 0.25;
+  c.rc = 1.33;
+  c.finalize(1.0);
+  const double kT = 1.0, ri = 0.27, rj = 0.98;
+  const Vector3d del(0.7, -0.5, 0.6);
+  const Vector3d e = del.normalized();
+  TwoSpheres body{1.0, 11.8, 0.4 * 1.0 * ri * ri, 0.4 * 11.8 * rj * rj, ri / (ri + rj), {},
+                  {}, {}, {}};
+  const PairInertia inertia{1.0 / body.mi, 1.0 / body.mj, 1.0 / body.Ii, 1.0 / body.Ij};
+  const double mu_par = 1.0 / body.mi + 1.0 / body.mj;
+  const double mu_perp = mu_par + del.squaredNorm() *
+      (body.lam_ij * body.lam_ij / body.Ii + (1 - body.lam_ij) * (1 - body.lam_ij) / body.Ij);
+  const double f2 = std::sqrt(1.0 - del.norm() / c.rc);
+  const int kind = kernel_kind(CONS_NONE, ENV_QUARTER, true);
+
+  for (double dt : {1e-4, 2e-3, 5e-2}) {
+    const double kpar = c.gammaC * f2 * mu_par, kperp = c.gammaS * f2 * mu_perp;
+    const double var_par = kT * mu_par * (1 - std::exp(-2 * kpar * dt));
+    const double var_perp = kT * mu_perp * (1 - std::exp(-2 * kperp * dt));
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> gauss;
+    const int n = 40000;
+    double s_par = 0.0, s_perp = 0.0, worst_p = 0.0, worst_l = 0.0;
+    for (int k = 0; k < n; k++) {
+      TwoSpheres b = body;
+      b.vi = Vector3d(0.3, -0.1, 0.2);    // any start: the update is relative to it
+      b.vj = b.vi;
+      b.wi = Vector3d::Zero();
+      b.wj = Vector3d::Zero();
+      const Vector3d xi(gauss(rng), gauss(rng), gauss(rng));
+      const PairState p = pair_state(del, b, gauss(rng), xi);
+      double J[3];
+      ASSERT_TRUE(exact_pair_impulse_kind(kind, c, kT, dt, p, inertia, J));
+      // positions of i and j: the momentum moment r x p is taken about the origin
+      const Vector3d xi_pos(1.0, 2.0, 3.0), xj_pos = xi_pos - del;
+      const Vector3d P0 = b.mi * b.vi + b.mj * b.vj;
+      const Vector3d L0 = xi_pos.cross(b.mi * b.vi) + xj_pos.cross(b.mj * b.vj) + b.Ii * b.wi +
+          b.Ij * b.wj;
+      b.apply(del, Vector3d(J[0], J[1], J[2]));
+      const Vector3d P1 = b.mi * b.vi + b.mj * b.vj;
+      const Vector3d L1 = xi_pos.cross(b.mi * b.vi) + xj_pos.cross(b.mj * b.vj) + b.Ii * b.wi +
+          b.Ij * b.wj;
+      worst_p = std::max(worst_p, (P1 - P0).norm());
+      worst_l = std::max(worst_l, (L1 - L0).norm());
+      const Vector3d u = b.u(del);
+      const double upar = u.dot(e);
+      s_par += upar * upar;
+      s_perp += (u - upar * e).squaredNorm() / 2.0;    // per tangential component
+    }
+    // the variance estimate of n unit Gaussians has relative SE sqrt(2/n) = 0.7 %
+    const double tol = 5.0 * std::sqrt(2.0 / n);
+    EXPECT_NEAR(s_par / n / var_par, 1.0, tol) << "dt " << dt;
+    EXPECT_NEAR(s_perp / n / var_perp, 1.0, tol / std::sqrt(2.0)) << "dt " << dt;
+    EXPECT_LT(worst_p, 1e-12);
+    EXPECT_LT(worst_l, 1e-12);
+  }
+}
+
+TEST(ExactPairUpdate, StationaryAndSmallStepLimit)
+{
+  PairCoeffs c;
+  c.gammaC = 4.5;
+  c.gammaS = 4.5;
+  c.s = 0.25;
+  c.rc = 1.0;
+  c.finalize(1.0);
+  const double R = 0.27, m = 1.0, I = 0.4 * m * R * R;
+  const Vector3d del(0.3, 0.4, -0.2);
+  const Vector3d e = del.normalized();
+  const PairInertia inertia{1 / m, 1 / m, 1 / I, 1 / I};
+  const double mu_par = 2 / m, mu_perp = mu_par + del.squaredNorm() * 0.5 / I;
+  const int kind = kernel_kind(CONS_NONE, ENV_QUARTER, true);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gauss;
+
+  // from the stationary distribution (u ~ N(0, kT mu) per mode) it stays stationary
+  const int n = 40000;
+  double s_par = 0.0, s_perp = 0.0;
+  for (int k = 0; k < n; k++) {
+    TwoSpheres b{m, m, I, I, 0.5, {}, {}, {}, {}};
+    // velocities drawn per particle from Maxwell-Boltzmann: u is then N(0, kT mu)
+    for (int d = 0; d < 3; d++) {
+      b.vi[d] = gauss(rng) / std::sqrt(m);
+      b.vj[d] = gauss(rng) / std::sqrt(m);
+      b.wi[d] = gauss(rng) / std::sqrt(I);
+      b.wj[d] = gauss(rng) / std::sqrt(I);
+    }
+    const PairState p =
+        pair_state(del, b, gauss(rng), Vector3d(gauss(rng), gauss(rng), gauss(rng)));
+    double J[3];
+    exact_pair_impulse_kind(kind, c, 1.0, 0.5, p, inertia, J);
+    b.apply(del, Vector3d(J[0], J[1], J[2]));
+    const Vector3d u = b.u(del);
+    s_par += u.dot(e) * u.dot(e);
+    s_perp += (u - u.dot(e) * e).squaredNorm() / 2.0;
+  }
+  EXPECT_NEAR(s_par / n / mu_par, 1.0, 5.0 * std::sqrt(2.0 / n));
+  EXPECT_NEAR(s_perp / n / mu_perp, 1.0, 5.0 * std::sqrt(1.0 / n));
+
+  // for k dt -> 0 the impulse is the explicit force of evaluate_pair times dt: the
+  // friction alone (relative error O(k dt)), then the noise alone (it scales as sqrt dt)
+  TwoSpheres b{m, m, I, I, 0.5, {0.2, -0.4, 0.1}, {-0.3, 0.1, 0.5}, {1.0, -2.0, 0.5},
+               {0.3, 0.7, -1.1}};
+  const double dt = 1e-7;
+  for (const bool noise_only : {false, true}) {
+    PairState p = noise_only ? pair_state(del, TwoSpheres{m, m, I, I, 0.5, {}, {}, {}, {}},
+                                          0.8, Vector3d(-0.3, 1.2, 0.4))
+                             : pair_state(del, b, 0.0, Vector3d::Zero());
+    double J[3];
+    exact_pair_impulse_kind(kind, c, 1.0, dt, p, inertia, J);
+    p.noise_scale = 1.0 / std::sqrt(dt);
+    PairResult ref;
+    evaluate_pair_kind<false>(kind, c, p, ref);
+    const double scale = Vector3d(ref.f[0], ref.f[1], ref.f[2]).norm() * dt;
+    ASSERT_GT(scale, 0.0);
+    for (int d = 0; d < 3; d++) EXPECT_NEAR(J[d], ref.f[d] * dt, 1e-5 * scale) << noise_only;
+  }
+}

@@ -12,7 +12,9 @@ Measures, for the parameter set potentials/suspension.lmp:
      scan, giving R_drag from 6 pi eta_s R U with Hasimoto's periodic-box factor;
   4. the torque with gammaS = 0 (suspension_standard.lmp), which must vanish;
   5. the colloid self-diffusion D0 in a dilute suspension (in.diffusion), corrected to
-     an unbounded fluid (Yeh-Hummer, plus the O(phi) hindrance), and R_SE = kT/(6 pi eta_s D0).
+     an unbounded fluid (Yeh-Hummer, plus the O(phi) hindrance), and R_SE = kT/(6 pi eta_s D0);
+  6. time-step stability: a phi = 0.3 suspension at dt = 0.0002-0.0005, its four
+     temperatures or the error that stopped it.
 The rc_cs that gives R_drag = 0.98 is interpolated from the scan (R_drag is the
 translational Stokes radius, the quantity R_SE measures through Einstein's relation).
 Writes calibration.csv and calibration.png into out_dir and prints the comparison.
@@ -33,7 +35,7 @@ sys.path.insert(0, str(REPO / "python"))
 import matplotlib  # noqa: E402
 
 from dpdrot import Build, block_average, diffusion_coefficient, msd_multi_origin  # noqa: E402
-from dpdrot import read_dump_frames, run_deck  # noqa: E402
+from dpdrot import LammpsError, parse_thermo, read_dump_frames, run_deck  # noqa: E402
 from dpdrot.hydro import (drag_radius, hasimoto_factor, stokes_einstein_radius,  # noqa: E402
                           torque_radius, unbounded_diffusion)
 from dpdrot.runner import read_ave_time  # noqa: E402
@@ -52,10 +54,11 @@ MODES = {
     # rc_cs scan; run lengths in steps (dt = 0.0002); solvent-viscosity run in time units
     "quick": dict(rc_scan=None, torque_steps=30000, drag_steps=50000, drag_speeds=(0.6,),
                   diff_L=10, diff_phi=0.03, diff_steps=10000, solvent_time=10, solvent_L=8,
-                  solvent_dt=0.001),
+                  solvent_dt=0.001, stab_dts=(0.0002, 0.0005), stab_time=1.0),
     "full": dict(rc_scan=(1.28, 1.33, 1.38), torque_steps=100000, drag_steps=300000,
                  drag_speeds=(0.6,), diff_L=12, diff_phi=0.02, diff_steps=500000,
-                 solvent_time=100, solvent_L=10, solvent_dt=0.001),
+                 solvent_time=100, solvent_L=10, solvent_dt=0.001,
+                 stab_dts=(0.0002, 0.0003, 0.0004, 0.0005), stab_time=5.0),
 }
 
 
@@ -69,7 +72,7 @@ def set_rc_cs():
 
 def run(deck, out, nprocs, **variables):
     variables = {"potentials": REPO / "potentials", "examples": REPO / "examples", **variables}
-    run_deck(HERE / deck, out, nprocs=nprocs, variables=variables, timeout=4 * 3600)
+    return run_deck(HERE / deck, out, nprocs=nprocs, variables=variables, timeout=4 * 3600)
 
 
 def mean_series(path, nblocks=5):
@@ -113,6 +116,21 @@ def diffusion(out, m, nprocs):
     phi_actual = n_col * 4 / 3 * np.pi * R_TARGET**3 / L**3
     return (per_colloid.mean(), per_colloid.std(ddof=1) / np.sqrt(n_col), phi_actual, L,
             t, msd.mean(axis=1))
+
+
+def stability(out, m, nprocs):
+    """[(dt, {temperature: BlockStats} or the ERROR line)] for a phi = 0.3 suspension."""
+    results = []
+    for dt in m["stab_dts"]:
+        try:
+            proc = run("in.diffusion", out / f"dt{dt}", nprocs, L=8, phi=0.3, dt=dt,
+                       equil=int(round(0.5 / dt)), nrun=int(round(m["stab_time"] / dt)))
+        except LammpsError as err:
+            results.append((dt, str(err)))
+            continue
+        th = parse_thermo(proc.stdout)[-1]
+        results.append((dt, {k: block_average(th[k], 5) for k in ("c_ts", "c_rs", "c_tc", "c_rc")}))
+    return results
 
 
 def main(mode="quick", nprocs="2", out_dir=None):
@@ -172,6 +190,17 @@ def main(mode="quick", nprocs="2", out_dir=None):
     rows += [("D_box", rc_set, D, D_se), ("D0", rc_set, D_corr, D_corr_se),
              ("R_SE", rc_set, r_se, r_se_err)]
 
+    names = dict(c_ts="solvent", c_rs="solvent spin", c_tc="colloid", c_rc="colloid spin")
+    for dt, res in stability(out, m, nprocs):
+        if isinstance(res, str):
+            print(f"dt = {dt}: phi = 0.3 suspension stopped: {res}")
+            rows.append(("stable", dt, 0, ""))
+            continue
+        print(f"dt = {dt}: phi = 0.3 suspension kT " +
+              ", ".join(f"{names[k]} {v}" for k, v in res.items()))
+        rows.append(("stable", dt, 1, ""))
+        rows += [(f"kT_{names[k].replace(' ', '_')}", dt, v.mean, v.sem) for k, v in res.items()]
+
     radii = np.array(radii)
     if len(radii) > 1:
         slope, icpt = np.polyfit(radii[:, 0], radii[:, 3], 1, w=1 / radii[:, 4])
@@ -181,7 +210,7 @@ def main(mode="quick", nprocs="2", out_dir=None):
         rows.append(("rc_cs_for_R_0.98", "", rc_pick, ""))
 
     with open(out / "calibration.csv", "w") as fh:
-        fh.write("quantity,rc_cs,value,stderr\n")
+        fh.write("quantity,parameter,value,stderr\n")   # parameter: rc_cs, or dt for kT rows
         fh.writelines(f"{q},{rc},{v:.6g},{e if e == '' else f'{e:.3g}'}\n"
                       for q, rc, v, e in rows)
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6))

@@ -1,0 +1,75 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DPD-ROT: fix shardlow/rot, exact pairwise integration of the friction and
+   noise of pair style dpd/rot (Shardlow splitting).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(shardlow/rot,FixShardlowRot);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SHARDLOW_ROT_H
+#define LMP_FIX_SHARDLOW_ROT_H
+
+#include "fix.h"
+
+#include "dpd_rot_noise.h"
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairDPDRot;
+
+class FixShardlowRot : public Fix {
+ public:
+  FixShardlowRot(class LAMMPS *, int, char **);
+
+  int setmask() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+
+ private:
+  // one candidate pair of the sweep, as found in the ghost neighbor list: the two
+  // copies (local or ghost) whose positions form the pair, and the canonical copies
+  // (owned, else the first ghost) that carry its velocity updates
+  struct SweepPair {
+    int i, j;          // positional copies, tag(i) < tag(j)
+    int ci, cj;        // canonical copies
+    int colour, cell;  // sweep order: colour, cell, then the two tags
+    tagint tag_i, tag_j;
+  };
+
+  double inertia;                 // I = inertia m R^2
+  PairDPDRot *pair;
+  class NeighList *list;
+  bigint built_at;                // neighbor build the sweep list belongs to
+  std::vector<SweepPair> sweep;
+  std::vector<int> colour_begin;  // sweep[colour_begin[c] .. colour_begin[c+1])
+  std::vector<double> dv, dw;     // velocity and spin increments of one colour
+  std::unordered_map<tagint, int> canonical;
+  DPDRot::PairNoise noise;
+  int ncell[3], ncolour[3], ncolours;
+  double cell_min;                // smallest cell side: cutoff + skin
+
+  void check_setup();
+  double required_ghost_cutoff() const;
+  void box_widths(double *width) const;
+  void build_sweep();
+  void sweep_colour(int colour, double dt);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

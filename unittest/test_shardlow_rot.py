@@ -1,0 +1,95 @@
+"""fix shardlow/rot: exact pairwise friction and noise (Shardlow splitting) for dpd/rot.
+The pair update's exactness (mode variances, momentum, angular momentum) is tested in
+test_kernel.cpp; here the fix in LAMMPS: conservation, decomposition independence,
+equipartition at time steps far beyond the explicit schemes' stability edge."""
+
+import numpy as np
+import pytest
+
+from dpdrot import block_average, parse_thermo, run_deck
+from dpdrot.decks import GROUP_TEMPERATURES
+
+from conftest import REPO
+from test_pair_dpd_rot import check_angular_momentum
+
+VARS = dict(potentials=REPO / "potentials", examples=REPO / "examples")
+
+
+@pytest.fixture(scope="module")
+def suspension_data(build, tmp_path_factory):
+    """The calibrated suspension (phi = 0.2, L = 10) built once on one rank."""
+    path = tmp_path_factory.mktemp("shardlow")
+    run_deck(f"""include {REPO}/examples/common/suspension_init.lmp
+variable L index 10
+variable phi index 0.2
+include {REPO}/examples/common/suspension.lmp
+write_data start.data nocoeff
+""", path, variables=VARS)
+    return path / "start.data"
+
+
+def suspension_deck(data, body):
+    return f"""include {REPO}/examples/common/suspension_init.lmp
+read_data {data}
+include {REPO}/potentials/suspension.lmp
+group sol type 1
+group col type 2
+fix s all shardlow/rot
+{body}"""
+
+
+def test_angular_momentum_conserved_in_open_cluster(build, tmp_path):
+    # conservative forces (velocity Verlet) and every pair impulse conserve orbital + spin
+    check_angular_momentum(build, tmp_path, "shardlow/rot\nfix 2 all nve/sphere")
+
+
+def test_momentum_and_decomposition_independence(build, tmp_path, suspension_data):
+    body = """fix 1 all nve/sphere
+variable px equal mass(all)*vcm(all,x)
+variable py equal mass(all)*vcm(all,y)
+variable pz equal mass(all)*vcm(all,z)
+thermo_style custom step v_px v_py v_pz
+thermo_modify format float %.17g
+thermo 10
+timestep 0.005
+run 20
+write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz modify sort id format float %.17g
+"""
+    deck = suspension_deck(suspension_data, body)
+    runs = {}
+    for label, nprocs, args in (("1 rank", 1, []), ("2 ranks", 2, []), ("4 ranks", 4, []),
+                                ("2 threads", 1, ["-sf", "omp", "-pk", "omp", "2"])):
+        out = tmp_path / label.replace(" ", "_")
+        proc = run_deck(deck, out, nprocs=nprocs, args=args)
+        th = parse_thermo(proc.stdout)[-1]
+        p = np.stack([th["v_px"], th["v_py"], th["v_pz"]], axis=1)
+        assert np.abs(p - p[0]).max() < 1e-10, (label, p)
+        runs[label] = np.loadtxt(out / "final.dump", skiprows=9)
+    ref = runs.pop("1 rank")
+    for label, data in runs.items():
+        diff = np.abs(data - ref).max()
+        print(f"\nMEASURED shardlow/rot max difference vs 1 rank after 20 steps, {label}: {diff:.2g}")
+        # the same pair updates in the same order everywhere: only the summation order
+        # of the conservative pair forces differs (round-off, grown over 20 steps); a pair
+        # swept twice, missed or out of order would differ by ~1e-3
+        assert diff < 1e-10, (label, diff)
+
+
+@pytest.mark.parametrize("dt", [0.005, 0.01])
+def test_equipartition_far_beyond_explicit_stability(build, tmp_path, suspension_data, dt):
+    # explicit integrators with these frictions blow up beyond dt = 0.0003 (25-50x smaller)
+    steps = int(round(15 / dt))
+    body = f"""fix 1 all mvv/rot
+{GROUP_TEMPERATURES}thermo_style custom step c_ts c_rs c_tc c_rc
+thermo 10
+timestep {dt}
+run {steps}
+"""
+    th = parse_thermo(run_deck(suspension_deck(suspension_data, body), tmp_path,
+                               nprocs=2).stdout)[-1]
+    skip = len(th["Step"]) // 15                       # the first time unit
+    T = {k: block_average(th[k][skip:], 10) for k in ("c_ts", "c_rs", "c_tc", "c_rc")}
+    print(f"\nMEASURED shardlow/rot dt={dt}:", {k: str(v) for k, v in T.items()})
+    for key, stat in T.items():
+        assert abs(stat.mean - 1.0) < 0.01 + 3 * stat.sem, (key, str(stat))
+    assert T["c_ts"].sem < 0.003 and T["c_tc"].sem < 0.012
