@@ -92,11 +92,11 @@ void FixShardlowRot::init()
 
   noise = DPDRot::PairNoise(static_cast<uint32_t>(pair->noise_seed()),
                             DPDRot::STREAM_PAIR_UPDATE);
-  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_GHOST);
+  // each pair once, also between ghosts (half list, newton off, with ghost neighbors)
+  neighbor->add_request(this, NeighConst::REQ_GHOST | NeighConst::REQ_NEWTON_OFF);
   cell_min = force->pair->cutforce + neighbor->skin;
 
-  // every pair whose midpoint lies in a cell this rank owns must be present; the
-  // bound holds for any box the run may reach (deform, shrink-wrapping)
+  // every pair whose midpoint lies in a cell this rank owns must be present
   const double need = required_ghost_cutoff();
   if (comm->get_comm_cutoff() < need) {
     comm->cutghostuser = need;
@@ -134,13 +134,26 @@ void FixShardlowRot::box_widths(double *width) const
 
 /* a cell whose centre a rank owns reaches half a cell beyond its sub-domain, and the
    particles of its pairs sit up to half a pair distance (< cutoff + skin) further, at
-   the last neighbor build. Cells are shorter than 1.5 (cutoff + skin) along periodic
+   the last neighbor build. For a box that changes (fix deform, shrink-wrapping) the
+   bound holds for any box: cells are shorter than 1.5 (cutoff + skin) along periodic
    dimensions (>= 2 per row) and than 2 (cutoff + skin) along the others. */
 double FixShardlowRot::required_ghost_cutoff() const
 {
-  const bool open = !domain->xperiodic || !domain->yperiodic || !domain->zperiodic;
-  const double half_cell = (open ? 1.0 : 0.75) * cell_min;
+  double half_cell = 0.0;
+  if (domain->deform_flag || domain->nonperiodic == 2) {
+    half_cell = (domain->nonperiodic ? 1.0 : 0.75) * cell_min;
+  } else {
+    double width[3];
+    box_widths(width);
+    for (int d = 0; d < 3; d++)
+      half_cell = std::max(half_cell, 0.5 * width[d] / std::max(1, cell_count(width[d], d)));
+  }
   return half_cell + 0.5 * cell_min + neighbor->skin;
+}
+
+int FixShardlowRot::cell_count(double width, int dim) const
+{
+  return std::max(1, static_cast<int>(width / cell_min));
 }
 
 void FixShardlowRot::check_setup()
@@ -149,12 +162,12 @@ void FixShardlowRot::check_setup()
   box_widths(width);
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   for (int d = 0; d < 3; d++) {
-    const int n = static_cast<int>(width[d] / cell_min);
+    const int n = cell_count(width[d], d);
     if (periodic[d] && n < 2)
       error->all(FLERR,
                  "Fix shardlow/rot needs periodic box widths of at least 2 (cutoff + skin) "
                  "= {}, found {} along {}", 2.0 * cell_min, width[d], "xyz"[d]);
-    ncell[d] = std::max(n, 1);
+    ncell[d] = n;
     // parity colours; an odd periodic row closes with a third colour
     ncolour[d] = ncell[d] == 1 ? 1 : (periodic[d] && ncell[d] % 2) ? 3 : 2;
   }

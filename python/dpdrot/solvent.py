@@ -23,13 +23,15 @@ def rpf(build, out, L, steps, integrator, g, dt, nprocs=1):
     """Reverse Poiseuille flow (body force +-g per unit mass in the two halves):
     (y, mean profile, eta, eta standard error over 10 blocks)."""
     nbins = 40
+    nfreq = max(10, round(0.5 / dt))           # a profile every 0.5 time units
+    nevery = max(1, nfreq // 100)
     deck = header(build.plugin, L) + f"""fix 1 all {integrator}
 variable fx atom mass*{g}*(2*(y<{L / 2})-1)
 fix 2 all addforce v_fx 0.0 0.0
 compute layers all chunk/atom bin/1d y lower {1.0 / nbins} units reduced
 timestep {dt}
 run {int(20 / dt)}
-fix prof all ave/chunk 10 100 1000 layers vx file profile.txt
+fix prof all ave/chunk {nevery} {nfreq // nevery} {nevery * (nfreq // nevery)} layers vx file profile.txt
 run {steps}
 """
     run_deck(deck, out, nprocs=nprocs)
