@@ -103,7 +103,7 @@ if(DPDROT_TESTS)
     set(SYSTEM_PYTHON python3)
   endif()
   add_test(NAME pytest
-    COMMAND ${SYSTEM_PYTHON} -m pytest -q -ra -n 2 --dist loadfile ${CMAKE_CURRENT_SOURCE_DIR}/unittest
+    COMMAND ${SYSTEM_PYTHON} -m pytest -q -ra --durations=25 -n 2 --dist loadfile ${CMAKE_CURRENT_SOURCE_DIR}/unittest
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(pytest PROPERTIES ENVIRONMENT "DPDROT_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 3000)
 endif()

@@ -196,9 +196,12 @@ def main(mode="quick", nprocs="2", out_dir=None):
             print(f"dt = {dt}: phi = 0.3 suspension stopped: {res}")
             rows.append(("stable", dt, 0, ""))
             continue
+        # finite but far from kT = 1 is a blow-up too (a thermal explosion can stay finite)
+        ok = all(abs(v.mean - 1) < 0.05 for v in res.values())
         print(f"dt = {dt}: phi = 0.3 suspension kT " +
-              ", ".join(f"{names[k]} {v}" for k, v in res.items()))
-        rows.append(("stable", dt, 1, ""))
+              ", ".join(f"{names[k]} {v}" for k, v in res.items()) +
+              ("" if ok else "  -> UNSTABLE (|kT - 1| > 5 %)"))
+        rows.append(("stable", dt, int(ok), ""))
         rows += [(f"kT_{names[k].replace(' ', '_')}", dt, v.mean, v.sem) for k, v in res.items()]
 
     radii = np.array(radii)
