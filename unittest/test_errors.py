@@ -172,4 +172,4 @@ def test_bad_input_gives_clear_error(build, tmp_path, case):
 def test_table_is_broad():
     assert len(CASES) >= 40
     families = {c[0].split("_")[0] for c in CASES}
-    assert families == {"rot", "exp", "mvv"}
+    assert families == {"rot", "exp", "mvv", "shardlow"}

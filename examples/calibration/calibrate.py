@@ -53,8 +53,8 @@ DILUTE_HINDRANCE = 2.10          # long-time self-diffusion D = D0 (1 - 2.10 phi
 MODES = {
     # rc_cs scan; run lengths in steps (dt = 0.0002); solvent-viscosity run in time units
     "quick": dict(rc_scan=None, torque_steps=30000, drag_steps=50000, drag_speeds=(0.6,),
-                  diff_L=10, diff_phi=0.03, diff_steps=10000, solvent_time=10, solvent_L=8,
-                  solvent_dt=0.001, stab_dts=(0.0002, 0.0005), stab_time=1.0),
+                  diff_L=10, diff_phi=0.03, diff_steps=10000, solvent_time=20, solvent_L=8,
+                  solvent_dt=0.005, stab_dts=(0.0002, 0.0005), stab_time=1.0),
     "full": dict(rc_scan=(1.28, 1.33, 1.38), torque_steps=100000, drag_steps=300000,
                  drag_speeds=(0.6,), diff_L=12, diff_phi=0.02, diff_steps=500000,
                  solvent_time=100, solvent_L=10, solvent_dt=0.001,
