@@ -24,6 +24,8 @@
 
 #include "pair_dpd_rot.h"
 
+#include "dpdrot_box.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -117,21 +119,6 @@ void FixShardlowRot::setup(int vflag)
   check_setup();
 }
 
-/* distance between opposite faces of the box along each axis */
-void FixShardlowRot::box_widths(double *width) const
-{
-  if (domain->triclinic) {
-    const double *hi = domain->h_inv;
-    width[0] = 1.0 / sqrt(hi[0] * hi[0] + hi[5] * hi[5] + hi[4] * hi[4]);
-    width[1] = 1.0 / sqrt(hi[1] * hi[1] + hi[3] * hi[3]);
-    width[2] = 1.0 / fabs(hi[2]);
-  } else {
-    width[0] = domain->xprd;
-    width[1] = domain->yprd;
-    width[2] = domain->zprd;
-  }
-}
-
 /* a cell whose centre a rank owns reaches half a cell beyond its sub-domain, and the
    particles of its pairs sit up to half a pair distance (< cutoff + skin) further, at
    the last neighbor build. For a box that changes (fix deform, shrink-wrapping) the
@@ -144,14 +131,14 @@ double FixShardlowRot::required_ghost_cutoff() const
     half_cell = (domain->nonperiodic ? 1.0 : 0.75) * cell_min;
   } else {
     double width[3];
-    box_widths(width);
+    box_widths(domain, width);
     for (int d = 0; d < 3; d++)
-      half_cell = std::max(half_cell, 0.5 * width[d] / std::max(1, cell_count(width[d], d)));
+      half_cell = std::max(half_cell, 0.5 * width[d] / std::max(1, cell_count(width[d])));
   }
   return half_cell + 0.5 * cell_min + neighbor->skin;
 }
 
-int FixShardlowRot::cell_count(double width, int dim) const
+int FixShardlowRot::cell_count(double width) const
 {
   return std::max(1, static_cast<int>(width / cell_min));
 }
@@ -159,10 +146,10 @@ int FixShardlowRot::cell_count(double width, int dim) const
 void FixShardlowRot::check_setup()
 {
   double width[3];
-  box_widths(width);
+  box_widths(domain, width);
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   for (int d = 0; d < 3; d++) {
-    const int n = cell_count(width[d], d);
+    const int n = cell_count(width[d]);
     if (periodic[d] && n < 2)
       error->all(FLERR,
                  "Fix shardlow/rot needs periodic box widths of at least 2 (cutoff + skin) "

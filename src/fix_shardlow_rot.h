@@ -64,8 +64,7 @@ class FixShardlowRot : public Fix {
 
   void check_setup();
   double required_ghost_cutoff() const;
-  int cell_count(double width, int dim) const;
-  void box_widths(double *width) const;
+  int cell_count(double width) const;
   void build_sweep();
   void sweep_colour(int colour, double dt);
 };

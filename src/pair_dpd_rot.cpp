@@ -11,6 +11,7 @@
 #include "pair_dpd_rot.h"
 #include "pair_dpd_rot_impl.h"
 
+#include "dpdrot_box.h"
 #include "dpdrot_pair_io.h"
 
 #include "atom.h"
@@ -129,6 +130,7 @@ void PairDPDRot::allocate()
     }
   coeffs.assign((n + 1) * (n + 1), DPDRot::PairCoeffs());
   kinds.assign((n + 1) * (n + 1), 0);
+  coeff_stride = n + 1;
 }
 
 /* ----------------------------------------------------------------------
@@ -247,11 +249,6 @@ void PairDPDRot::init_style()
   conservative_only = !modify->get_fix_by_style("^shardlow/rot").empty();
 }
 
-int PairDPDRot::atom_ntypes() const
-{
-  return atom->ntypes;
-}
-
 /* ----------------------------------------------------------------------
    the noise of a pair is a function of the two atom IDs: if two periodic images
    of j were within the cutoff of i, both would get the same noise and the
@@ -261,17 +258,7 @@ int PairDPDRot::atom_ntypes() const
 void PairDPDRot::check_periodic_images()
 {
   double width[3];
-  if (domain->triclinic) {
-    // distance between lattice planes: 1 / |row of h_inv|
-    const double *hi = domain->h_inv;
-    width[0] = 1.0 / sqrt(hi[0] * hi[0] + hi[5] * hi[5] + hi[4] * hi[4]);
-    width[1] = 1.0 / sqrt(hi[1] * hi[1] + hi[3] * hi[3]);
-    width[2] = 1.0 / fabs(hi[2]);
-  } else {
-    width[0] = domain->xprd;
-    width[1] = domain->yprd;
-    width[2] = domain->zprd;
-  }
+  box_widths(domain, width);
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   for (int d = 0; d < 3; d++)
     if (periodic[d] && width[d] < 2.0 * cutforce)

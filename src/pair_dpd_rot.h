@@ -58,9 +58,9 @@ class PairDPDRot : public Pair {
   bool conservative_only = false;
   const DPDRot::PairCoeffs &pair_coeffs(int itype, int jtype) const
   {
-    return coeffs[itype * (atom_ntypes() + 1) + jtype];
+    return coeffs[itype * coeff_stride + jtype];
   }
-  int pair_kind(int itype, int jtype) const { return kinds[itype * (atom_ntypes() + 1) + jtype]; }
+  int pair_kind(int itype, int jtype) const { return kinds[itype * coeff_stride + jtype]; }
   double kT() const { return temperature; }
   int noise_seed() const { return seed; }
 
@@ -77,6 +77,7 @@ class PairDPDRot : public Pair {
   // precomputed per type pair, flat (ntypes+1)^2
   std::vector<DPDRot::PairCoeffs> coeffs;
   std::vector<int> kinds;
+  int coeff_stride = 0;    // ntypes + 1
 
   bool box_checked;
 
@@ -84,7 +85,6 @@ class PairDPDRot : public Pair {
   void coeffs_to_kernel(int i, int j);
   void check_periodic_images();
   void check_finite_forces() const;
-  int atom_ntypes() const;
 };
 
 }    // namespace LAMMPS_NS
