@@ -246,6 +246,14 @@ struct PairInertia {
   double inv_Ii, inv_Ij;
 };
 
+// e^(-x) - 1 for x >= 0: exp() where the cancellation costs little (x > 1e-4: relative
+// error < 1e-12), the Taylor series below (error < 1e-18); cheaper than expm1
+inline double exp_decay_minus_one(double x)
+{
+  if (x > 1.0e-4) return std::exp(-x) - 1.0;
+  return -x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0))));
+}
+
 // Exact update of one pair's friction and noise over a step dt (Shardlow splitting,
 // fix shardlow/rot), derived here: the impulse J on i (-J on j) changes v_i, v_j by
 // +-J/m and W_i, W_j by -lam r_ij x J / I, so the relative surface velocity
@@ -271,9 +279,10 @@ inline bool exact_pair_impulse(const PairCoeffs &c, double kT, double dt, const 
   const double mu_par = m.inv_mi + m.inv_mj;
   const double upar = p.dv[0] * ex + p.dv[1] * ey + p.dv[2] * ez;
   const double kpar_dt = c.gammaC * f2 * mu_par * dt;
-  // expm1 keeps u' - u accurate when k dt is small
-  const double dpar = std::expm1(-kpar_dt) * upar +
-      std::sqrt(-kT * mu_par * std::expm1(-2.0 * kpar_dt)) * p.xi_par;
+  // d = e^(-k dt) - 1 keeps u' - u accurate when k dt is small, and
+  // 1 - e^(-2 k dt) = -d (2 + d), so one transcendental per mode
+  const double dk_par = exp_decay_minus_one(kpar_dt);
+  const double dpar = dk_par * upar + std::sqrt(-kT * mu_par * dk_par * (2.0 + dk_par)) * p.xi_par;
   const double jpar = dpar / mu_par;
   J[0] = jpar * ex;
   J[1] = jpar * ey;
@@ -289,8 +298,8 @@ inline bool exact_pair_impulse(const PairCoeffs &c, double kT, double dt, const 
     const double mu_perp = mu_par +
         p.rsq * (p.lam_ij * p.lam_ij * m.inv_Ii + p.lam_ji * p.lam_ji * m.inv_Ij);
     const double kperp_dt = c.gammaS * f2 * mu_perp * dt;
-    const double decay = std::expm1(-kperp_dt);
-    const double amp = std::sqrt(-kT * mu_perp * std::expm1(-2.0 * kperp_dt));
+    const double decay = exp_decay_minus_one(kperp_dt);
+    const double amp = std::sqrt(-kT * mu_perp * decay * (2.0 + decay));
     const double xin = p.xi[0] * ex + p.xi[1] * ey + p.xi[2] * ez;
     const double inv_mu = 1.0 / mu_perp;
     J[0] += (decay * ux + amp * (p.xi[0] - xin * ex)) * inv_mu;

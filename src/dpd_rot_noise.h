@@ -48,15 +48,17 @@ struct ZigguratTables {
 };
 inline const ZigguratTables ziggurat_tables;
 
-// One unit normal from the 32-bit word u; the rare rejections draw further words
-// from next() (a deterministic stream), so the result is a pure function of the keys.
-template <class Next> inline double ziggurat_normal(uint32_t u, Next &&next)
+inline uint32_t ziggurat_abs(int32_t h)
+{
+  return h < 0 ? 0u - static_cast<uint32_t>(h) : static_cast<uint32_t>(h);
+}
+
+// The rejection branch of ziggurat_normal (1.2 % of draws), kept out of line so that
+// the fast path inlines into the pair loops.
+template <class Next>
+[[gnu::noinline]] double ziggurat_normal_slow(int32_t hz, uint32_t iz, Next &next)
 {
   const ZigguratTables &z = ziggurat_tables;
-  int32_t hz = static_cast<int32_t>(u);
-  uint32_t iz = u & 127u;
-  auto absu = [](int32_t h) { return h < 0 ? 0u - static_cast<uint32_t>(h) : static_cast<uint32_t>(h); };
-  if (absu(hz) < z.kn[iz]) return hz * z.wn[iz];
   for (;;) {
     const double x = hz * z.wn[iz];
     if (iz == 0) {    // the tail beyond R (Marsaglia's method)
@@ -72,8 +74,18 @@ template <class Next> inline double ziggurat_normal(uint32_t u, Next &&next)
     const uint32_t v = next();
     hz = static_cast<int32_t>(v);
     iz = v & 127u;
-    if (absu(hz) < z.kn[iz]) return hz * z.wn[iz];
+    if (ziggurat_abs(hz) < z.kn[iz]) return hz * z.wn[iz];
   }
+}
+
+// One unit normal from the 32-bit word u; the rare rejections draw further words
+// from next() (a deterministic stream), so the result is a pure function of the keys.
+template <class Next> inline double ziggurat_normal(uint32_t u, Next &&next)
+{
+  const int32_t hz = static_cast<int32_t>(u);
+  const uint32_t iz = u & 127u;
+  if (ziggurat_abs(hz) < ziggurat_tables.kn[iz]) return hz * ziggurat_tables.wn[iz];
+  return ziggurat_normal_slow(hz, iz, next);
 }
 
 enum NoiseKind : int { NOISE_GAUSSIAN = 0, NOISE_UNIFORM = 1 };

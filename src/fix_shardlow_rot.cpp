@@ -17,7 +17,12 @@
    colours follow one another with a forward communication of velocities and spins
    before and a reverse communication of their increments after (8 to 27 colours). Every particle is
    changed in one cell per colour, on one rank, through one copy, so the result does
-   not depend on the number of ranks.
+   not depend on the number of ranks. A pair reads and changes the canonical copy of
+   each particle (the owned one, else one ghost); a periodic image adds its Lees-Edwards
+   velocity offset. On one rank every canonical copy is owned, so the sweep needs no
+   communication and the pair style's neighbor list (each pair once) suffices; on
+   several ranks a cell can hold pairs of two ghosts, so the fix requests a list with
+   ghost pairs and a larger ghost cutoff.
 ------------------------------------------------------------------------- */
 
 #include "fix_shardlow_rot.h"
@@ -40,13 +45,14 @@
 #include <cmath>
 #include <cstring>
 #include <tuple>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), inertia(0.4), pair(nullptr), list(nullptr), built_at(-1),
-    ncell{1, 1, 1}, ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
+    ghost_pairs(false), ncell{1, 1, 1}, ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -94,13 +100,16 @@ void FixShardlowRot::init()
 
   noise = DPDRot::PairNoise(static_cast<uint32_t>(pair->noise_seed()),
                             DPDRot::STREAM_PAIR_UPDATE);
-  // each pair once, also between ghosts (half list, newton off, with ghost neighbors)
-  neighbor->add_request(this, NeighConst::REQ_GHOST | NeighConst::REQ_NEWTON_OFF);
+  ghost_pairs = comm->nprocs > 1;
+  // several ranks: each pair once, also between ghosts (half list, newton off, with
+  // ghost neighbors); one rank: the ordinary half list, shared with the pair style
+  if (ghost_pairs) neighbor->add_request(this, NeighConst::REQ_GHOST | NeighConst::REQ_NEWTON_OFF);
+  else neighbor->add_request(this);
   cell_min = force->pair->cutforce + neighbor->skin;
 
   // every pair whose midpoint lies in a cell this rank owns must be present
   const double need = required_ghost_cutoff();
-  if (comm->get_comm_cutoff() < need) {
+  if (ghost_pairs && comm->get_comm_cutoff() < need) {
     comm->cutghostuser = need;
     if (comm->me == 0)
       utils::logmesg(lmp, "Fix shardlow/rot: ghost cutoff raised to {:.6g}\n", need);
@@ -158,7 +167,7 @@ void FixShardlowRot::check_setup()
     // parity colours; an odd periodic row closes with a third colour
     ncolour[d] = ncell[d] == 1 ? 1 : (periodic[d] && ncell[d] % 2) ? 3 : 2;
   }
-  if (comm->get_comm_cutoff() < required_ghost_cutoff())
+  if (ghost_pairs && comm->get_comm_cutoff() < required_ghost_cutoff())
     error->all(FLERR, "Fix shardlow/rot needs a ghost cutoff of {}, have {}",
                required_ghost_cutoff(), comm->get_comm_cutoff());
 }
@@ -189,36 +198,69 @@ void FixShardlowRot::build_sweep()
     }
   }
 
-  // canonical copy of each atom on this rank: the owned one, else the first ghost
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const bool newton_pair = force->newton_pair;
+
+  // canonical copy of each atom on this rank: the owned one, else the first ghost;
+  // per-atom inverse mass and moment of inertia
   canonical.clear();
-  canonical.reserve(atom->nlocal + atom->nghost);
-  for (int i = 0; i < atom->nlocal + atom->nghost; i++) canonical.emplace(tag[i], i);
+  canonical.reserve(nall);
+  for (int i = 0; i < nall; i++) canonical.emplace(tag[i], i);
+  inv_mass.resize(nall);
+  inv_inertia.resize(nall);
+  for (int i = 0; i < nall; i++) {
+    inv_mass[i] = 1.0 / atom->rmass[i];
+    const double R = atom->radius[i];
+    inv_inertia[i] = R > 0.0 ? 1.0 / (inertia * atom->rmass[i] * R * R) : 0.0;
+  }
+
+  auto fractional = [&](const double *r, double *f) {
+    if (domain->triclinic) domain->x2lamda(const_cast<double *>(r), f);
+    else
+      for (int d = 0; d < 3; d++) f[d] = (r[d] - domain->boxlo[d]) / domain->prd[d];
+  };
+  // periodic image of copy k relative to the canonical copy c
+  auto image = [&](int k, int c, int8_t *img) {
+    double sk[3], sc[3];
+    fractional(x[k], sk);
+    fractional(x[c], sc);
+    for (int d = 0; d < 3; d++) img[d] = static_cast<int8_t>(std::lround(sk[d] - sc[d]));
+  };
 
   sweep.clear();
+  const int ncells = ncell[0] * ncell[1] * ncell[2];
   for (int ii = 0; ii < ntotal; ii++) {
     const int i0 = list->ilist[ii];
     if (!(mask[i0] & groupbit)) continue;
     const int *const jlist = list->firstneigh[i0];
     for (int jj = 0; jj < list->numneigh[i0]; jj++) {
       const int j0 = jlist[jj] & NEIGHMASK;
-      if (j0 <= i0 || !(mask[j0] & groupbit)) continue;
+      if (!(mask[j0] & groupbit)) continue;
+      // the ghost list holds each pair once with j > i; the half list of one rank too,
+      // except that without newton a pair across the boundary appears from both sides
+      if (ghost_pairs ? j0 <= i0 : (!newton_pair && j0 >= nlocal && tag[j0] < tag[i0])) continue;
       const int kind = pair->pair_kind(type[i0], type[j0]);
       const DPDRot::PairCoeffs &c = pair->pair_coeffs(type[i0], type[j0]);
-      if (c.gammaC <= 0.0 && !(DPDRot::kind_has_shear(kind) && c.gammaS > 0.0)) continue;
+      const bool shear = DPDRot::kind_has_shear(kind) && c.gammaS > 0.0;
+      if (c.gammaC <= 0.0 && !shear) continue;
 
-      double mid[3] = {0.5 * (x[i0][0] + x[j0][0]), 0.5 * (x[i0][1] + x[j0][1]),
-                       0.5 * (x[i0][2] + x[j0][2])};
+      const double mid[3] = {0.5 * (x[i0][0] + x[j0][0]), 0.5 * (x[i0][1] + x[j0][1]),
+                             0.5 * (x[i0][2] + x[j0][2])};
       double s[3];
-      if (domain->triclinic) domain->x2lamda(mid, s);
-      else
-        for (int d = 0; d < 3; d++) s[d] = (mid[d] - domain->boxlo[d]) / domain->prd[d];
+      fractional(mid, s);
 
-      // one periodic representation of each pair: the one with its midpoint in the box
+      // one representation of each pair: on several ranks the one with its midpoint
+      // in the box and in a cell this rank owns; on one rank the only one, wrapped
       int q[3];
       bool take = true;
       for (int d = 0; d < 3 && take; d++) {
-        if (periodic[d] && (s[d] < 0.0 || s[d] >= 1.0)) take = false;
+        if (periodic[d]) {
+          if (!ghost_pairs) s[d] -= std::floor(s[d]);
+          else if (s[d] < 0.0 || s[d] >= 1.0) take = false;
+        }
         q[d] = std::min(ncell[d] - 1, std::max(0, static_cast<int>(std::floor(s[d] * ncell[d]))));
+        if (!ghost_pairs) continue;
         const double centre = (q[d] + 0.5) / ncell[d];
         const bool last = comm->myloc[d] == comm->procgrid[d] - 1;
         const bool first = comm->myloc[d] == 0;
@@ -237,68 +279,96 @@ void FixShardlowRot::build_sweep()
       sp.cj = canonical.at(tag[sp.j]);
       sp.tag_i = tag[sp.i];
       sp.tag_j = tag[sp.j];
+      if (shear && !(inv_inertia[sp.ci] > 0.0 && inv_inertia[sp.cj] > 0.0))
+        error->one(FLERR, "Fix shardlow/rot: atoms {} and {} have shear friction but zero radius",
+                   sp.tag_i, sp.tag_j);
+      sp.kind = kind;
+      sp.lam_ij = DPDRot::lambda_weight(atom->radius[sp.i], atom->radius[sp.j]);
+      image(sp.i, sp.ci, sp.img_i);
+      image(sp.j, sp.cj, sp.img_j);
       int cq[3];
       for (int d = 0; d < 3; d++)
         cq[d] = (ncolour[d] == 3 && q[d] == ncell[d] - 1) ? 2 : (ncolour[d] == 1 ? 0 : q[d] & 1);
-      sp.colour = cq[0] + ncolour[0] * (cq[1] + ncolour[1] * cq[2]);
-      sp.cell = (q[2] * ncell[1] + q[1]) * ncell[0] + q[0];
+      const int colour = cq[0] + ncolour[0] * (cq[1] + ncolour[1] * cq[2]);
+      const int cell = (q[2] * ncell[1] + q[1]) * ncell[0] + q[0];
+      sp.order = static_cast<uint64_t>(colour) * ncells + cell;
       sweep.push_back(sp);
     }
   }
-  std::sort(sweep.begin(), sweep.end(), [](const SweepPair &a, const SweepPair &b) {
-    return std::tie(a.colour, a.cell, a.tag_i, a.tag_j) <
-        std::tie(b.colour, b.cell, b.tag_i, b.tag_j);
-  });
+
+  // bucket by (colour, cell), then each cell's pairs by their tags
+  std::vector<int> count(static_cast<size_t>(ncolour[0]) * ncolour[1] * ncolour[2] * ncells + 1, 0);
+  for (const auto &sp : sweep) count[sp.order + 1]++;
+  for (size_t k = 1; k < count.size(); k++) count[k] += count[k - 1];
+  std::vector<SweepPair> sorted(sweep.size());
+  {
+    std::vector<int> fill(count.begin(), count.end() - 1);
+    for (const auto &sp : sweep) sorted[fill[sp.order]++] = sp;
+  }
+  for (size_t b = 0; b + 1 < count.size(); b++)
+    if (count[b + 1] - count[b] > 1)
+      std::sort(sorted.begin() + count[b], sorted.begin() + count[b + 1],
+                [](const SweepPair &a, const SweepPair &c) {
+                  return std::tie(a.tag_i, a.tag_j) < std::tie(c.tag_i, c.tag_j);
+                });
+  sweep.swap(sorted);
   ncolours = ncolour[0] * ncolour[1] * ncolour[2];
   colour_begin.assign(ncolours + 1, 0);
-  int k = 0;
-  for (int c = 0; c <= ncolours; c++) {
-    while (k < static_cast<int>(sweep.size()) && sweep[k].colour < c) k++;
-    colour_begin[c] = k;
-  }
+  for (int c = 0; c <= ncolours; c++) colour_begin[c] = count[static_cast<size_t>(c) * ncells];
   built_at = neighbor->lastcall;
 }
 
 void FixShardlowRot::initial_integrate(int vflag)
 {
   v_init(vflag);
+  // a box that changed at the end of the last step (fix deform) left the ghosts at
+  // their old images: refresh them before pairs are formed across the boundary
+  if (domain->box_change) comm->forward_comm();
   if (neighbor->lastcall != built_at) build_sweep();
-  const int nall = atom->nlocal + atom->nghost;
+  // increments of ghost canonical copies: zero between colours (pack_reverse_comm)
   if (static_cast<int>(dv.size()) < 3 * atom->nmax) {
-    dv.resize(3 * atom->nmax);
-    dw.resize(3 * atom->nmax);
+    dv.assign(3 * atom->nmax, 0.0);
+    dw.assign(3 * atom->nmax, 0.0);
   }
-  double **v = atom->v;
-  double **omega = atom->omega;
   const double dt = update->dt;
-
   for (int colour = 0; colour < ncolours; colour++) {
-    comm->forward_comm(this);
-    std::fill(dv.begin(), dv.begin() + 3 * nall, 0.0);
-    std::fill(dw.begin(), dw.begin() + 3 * nall, 0.0);
+    if (ghost_pairs) comm->forward_comm(this);
     sweep_colour(colour, dt);
-    comm->reverse_comm(this);
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int d = 0; d < 3; d++) {
-        v[i][d] += dv[3 * i + d];
-        omega[i][d] += dw[3 * i + d];
-      }
+    if (ghost_pairs) comm->reverse_comm(this);
   }
 }
 
 void FixShardlowRot::sweep_colour(int colour, double dt)
 {
   const double *const *const x = atom->x;
-  const double *const *const v = atom->v;
-  const double *const *const omega = atom->omega;
-  const double *const radius = atom->radius;
-  const double *const rmass = atom->rmass;
+  double **const v = atom->v;
+  double **const omega = atom->omega;
+  const int *const mask = atom->mask;
   const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
   const double *const cutsq_flat = force->pair->cutsq[0];
   const double kT = pair->kT();
   const uint64_t step = static_cast<uint64_t>(update->ntimestep);
   const double inv_dt = 1.0 / dt;
+  // Lees-Edwards: a periodic image moves with the box (fix deform remap v)
+  const bool vremap = domain->deform_vremap;
+  const double *const h_rate = domain->h_rate;
+  const int deform_bit = domain->deform_groupbit;
+  auto add_image_velocity = [&](const int8_t *n, double sign, double *u) {
+    u[0] += sign * (n[0] * h_rate[0] + n[1] * h_rate[5] + n[2] * h_rate[4]);
+    u[1] += sign * (n[1] * h_rate[1] + n[2] * h_rate[3]);
+    u[2] += sign * (n[2] * h_rate[2]);
+  };
+  // an owned copy changes in place; a ghost canonical copy collects its increment
+  auto kick = [&](int c, const double *dvel, const double *dspin) {
+    double *vc = c < nlocal ? v[c] : &dv[3 * c];
+    double *wc = c < nlocal ? omega[c] : &dw[3 * c];
+    for (int d = 0; d < 3; d++) {
+      vc[d] += dvel[d];
+      wc[d] += dspin[d];
+    }
+  };
 
   DPDRot::PairState ps;
   DPDRot::PairInertia m;
@@ -313,44 +383,44 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
     const int itype = type[i], jtype = type[j];
     if (ps.rsq >= cutsq_flat[itype * ntp1 + jtype] || ps.rsq < 1.0e-20) continue;
 
-    // the state of the canonical copies; the positional copy's velocity carries the
-    // Lees-Edwards offset of its image
+    // ghost canonical copies carry the increments of this colour in dv, dw (owned ones
+    // have zero there)
     for (int d = 0; d < 3; d++) {
-      ps.dv[d] = (v[i][d] + dv[3 * ci + d]) - (v[j][d] + dv[3 * cj + d]);
-      ps.wi[d] = omega[i][d] + dw[3 * ci + d];
-      ps.wj[d] = omega[j][d] + dw[3 * cj + d];
+      ps.dv[d] = (v[ci][d] + dv[3 * ci + d]) - (v[cj][d] + dv[3 * cj + d]);
+      ps.wi[d] = omega[ci][d] + dw[3 * ci + d];
+      ps.wj[d] = omega[cj][d] + dw[3 * cj + d];
     }
-    const int kind = pair->pair_kind(itype, jtype);
+    if (vremap) {
+      if (mask[ci] & deform_bit) add_image_velocity(sp.img_i, 1.0, ps.dv);
+      if (mask[cj] & deform_bit) add_image_velocity(sp.img_j, -1.0, ps.dv);
+    }
+    const int kind = sp.kind;
     const bool shear = DPDRot::kind_has_shear(kind);
-    ps.lam_ij = DPDRot::lambda_weight(radius[i], radius[j]);
-    ps.lam_ji = 1.0 - ps.lam_ij;
+    ps.lam_ij = sp.lam_ij;
+    ps.lam_ji = 1.0 - sp.lam_ij;
     if (shear) noise.draw<DPDRot::NOISE_GAUSSIAN, true>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
     else noise.draw<DPDRot::NOISE_GAUSSIAN, false>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
-    m.inv_mi = 1.0 / rmass[i];
-    m.inv_mj = 1.0 / rmass[j];
-    m.inv_Ii = shear ? 1.0 / (inertia * rmass[i] * radius[i] * radius[i]) : 0.0;
-    m.inv_Ij = shear ? 1.0 / (inertia * rmass[j] * radius[j] * radius[j]) : 0.0;
-    if (shear && !(std::isfinite(m.inv_Ii) && std::isfinite(m.inv_Ij)))
-      error->one(FLERR, "Fix shardlow/rot: atoms {} and {} have shear friction but zero radius",
-                 sp.tag_i, sp.tag_j);
+    m.inv_mi = inv_mass[ci];
+    m.inv_mj = inv_mass[cj];
+    m.inv_Ii = shear ? inv_inertia[ci] : 0.0;
+    m.inv_Ij = shear ? inv_inertia[cj] : 0.0;
     DPDRot::exact_pair_impulse_kind(kind, pair->pair_coeffs(itype, jtype), kT, dt, ps, m, J);
 
-    for (int d = 0; d < 3; d++) {
-      dv[3 * ci + d] += J[d] * m.inv_mi;
-      dv[3 * cj + d] -= J[d] * m.inv_mj;
-    }
+    double dvel_i[3] = {J[0] * m.inv_mi, J[1] * m.inv_mi, J[2] * m.inv_mi};
+    double dvel_j[3] = {-J[0] * m.inv_mj, -J[1] * m.inv_mj, -J[2] * m.inv_mj};
+    double dspin_i[3] = {0.0, 0.0, 0.0}, dspin_j[3] = {0.0, 0.0, 0.0};
     if (shear) {
-      const double mx = ps.del[1] * J[2] - ps.del[2] * J[1];
-      const double my = ps.del[2] * J[0] - ps.del[0] * J[2];
-      const double mz = ps.del[0] * J[1] - ps.del[1] * J[0];
+      const double mom[3] = {ps.del[1] * J[2] - ps.del[2] * J[1],
+                             ps.del[2] * J[0] - ps.del[0] * J[2],
+                             ps.del[0] * J[1] - ps.del[1] * J[0]};
       const double si = ps.lam_ij * m.inv_Ii, sj = ps.lam_ji * m.inv_Ij;
-      dw[3 * ci + 0] -= si * mx;
-      dw[3 * ci + 1] -= si * my;
-      dw[3 * ci + 2] -= si * mz;
-      dw[3 * cj + 0] -= sj * mx;
-      dw[3 * cj + 1] -= sj * my;
-      dw[3 * cj + 2] -= sj * mz;
+      for (int d = 0; d < 3; d++) {
+        dspin_i[d] = -si * mom[d];
+        dspin_j[d] = -sj * mom[d];
+      }
     }
+    kick(ci, dvel_i, dspin_i);
+    kick(cj, dvel_j, dspin_j);
     if (vflag_global) {
       // the impulse over the step acts as the mean force J/dt along r_ij
       virial[0] += ps.del[0] * J[0] * inv_dt;
@@ -405,22 +475,27 @@ void FixShardlowRot::unpack_forward_comm(int n, int first, double *buf)
   }
 }
 
+/* a ghost's increments go to its owner and are cleared for the next colour */
 int FixShardlowRot::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    for (int d = 0; d < 3; d++) buf[m++] = dv[3 * i + d];
-    for (int d = 0; d < 3; d++) buf[m++] = dw[3 * i + d];
+    for (int d = 0; d < 3; d++) buf[m++] = std::exchange(dv[3 * i + d], 0.0);
+    for (int d = 0; d < 3; d++) buf[m++] = std::exchange(dw[3 * i + d], 0.0);
   }
   return m;
 }
 
 void FixShardlowRot::unpack_reverse_comm(int n, int *list_, double *buf)
 {
+  // owners apply the increments; a ghost relays them in a later (earlier-staged) swap
+  const int nlocal = atom->nlocal;
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list_[k];
-    for (int d = 0; d < 3; d++) dv[3 * j + d] += buf[m++];
-    for (int d = 0; d < 3; d++) dw[3 * j + d] += buf[m++];
+    double *vj = j < nlocal ? atom->v[j] : &dv[3 * j];
+    double *wj = j < nlocal ? atom->omega[j] : &dw[3 * j];
+    for (int d = 0; d < 3; d++) vj[d] += buf[m++];
+    for (int d = 0; d < 3; d++) wj[d] += buf[m++];
   }
 }

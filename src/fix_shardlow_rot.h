@@ -40,14 +40,18 @@ class FixShardlowRot : public Fix {
   void unpack_reverse_comm(int, int *, double *) override;
 
  private:
-  // one candidate pair of the sweep, as found in the ghost neighbor list: the two
-  // copies (local or ghost) whose positions form the pair, and the canonical copies
-  // (owned, else the first ghost) that carry its velocity updates
+  // one candidate pair of the sweep, as found in the neighbor list: the two copies
+  // (local or ghost) whose positions form the pair, and the canonical copies (owned,
+  // else the first ghost) whose velocities it reads and changes
   struct SweepPair {
-    int i, j;          // positional copies, tag(i) < tag(j)
-    int ci, cj;        // canonical copies
-    int colour, cell;  // sweep order: colour, cell, then the two tags
+    int i, j;             // positional copies, tag(i) < tag(j)
+    int ci, cj;           // canonical copies
     tagint tag_i, tag_j;
+    uint64_t order;       // sweep order: colour, then cell (then the two tags)
+    double lam_ij;        // lambda weight of i
+    int kind;             // kernel kind of the type pair
+    int8_t img_i[3], img_j[3];  // periodic image of each positional copy relative to
+                                // its canonical copy (Lees-Edwards velocity offset)
   };
 
   double inertia;                 // I = inertia m R^2
@@ -56,7 +60,9 @@ class FixShardlowRot : public Fix {
   bigint built_at;                // neighbor build the sweep list belongs to
   std::vector<SweepPair> sweep;
   std::vector<int> colour_begin;  // sweep[colour_begin[c] .. colour_begin[c+1])
-  std::vector<double> dv, dw;     // velocity and spin increments of one colour
+  std::vector<double> dv, dw;     // increments of ghost canonical copies (reverse comm)
+  std::vector<double> inv_mass, inv_inertia;  // per atom, at the last build
+  bool ghost_pairs;               // several ranks: pairs between ghosts, comm per colour
   std::unordered_map<tagint, int> canonical;
   DPDRot::PairNoise noise;
   int ncell[3], ncolour[3], ncolours;

@@ -43,8 +43,18 @@ def test_angular_momentum_conserved_in_open_cluster(build, tmp_path):
     check_angular_momentum(build, tmp_path, "shardlow/rot\nfix 2 all nve/sphere")
 
 
-def test_momentum_and_decomposition_independence(build, tmp_path, suspension_data):
-    body = """fix 1 all nve/sphere
+SHEAR_FLOW = """change_box all triclinic
+fix d all deform 1 xy erate 0.5 remap v
+"""
+
+
+@pytest.mark.parametrize("flow", ["rest", "sheared"])
+def test_momentum_and_decomposition_independence(build, tmp_path, suspension_data, flow):
+    # sheared: Lees-Edwards images move at +-5 (erate 0.5 x L 10) against thermal speeds
+    # of ~1; on one rank every image's velocity offset comes from its image index, on
+    # 1 x 2 x 1 ranks the images across y arrive by communication with the offset of the
+    # comm (as LAMMPS's own), so a wrong offset would show as a difference of order 1
+    body = (SHEAR_FLOW if flow == "sheared" else "") + """fix 1 all nve/sphere
 variable px equal mass(all)*vcm(all,x)
 variable py equal mass(all)*vcm(all,y)
 variable pz equal mass(all)*vcm(all,z)
@@ -57,18 +67,24 @@ write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz modify s
 """
     deck = suspension_deck(suspension_data, body)
     runs = {}
-    for label, nprocs, args in (("1 rank", 1, []), ("2 ranks", 2, []), ("4 ranks", 4, []),
-                                ("2 threads", 1, ["-sf", "omp", "-pk", "omp", "2"])):
-        out = tmp_path / label.replace(" ", "_")
-        proc = run_deck(deck, out, nprocs=nprocs, args=args)
+    contenders = [("1 rank", 1, [], ""), ("1 rank, newton off", 1, [], "newton off\n"),
+                  ("2 ranks", 2, [], ""), ("4 ranks", 4, [], ""),
+                  ("2 threads", 1, ["-sf", "omp", "-pk", "omp", "2"], "")]
+    if flow == "sheared":
+        contenders = [("1 rank", 1, [], ""), ("1 x 2 x 1 ranks", 2, [], "processors 1 2 1\n"),
+                      ("2 x 2 x 1 ranks", 4, [], "processors 2 2 1\n")]
+    for label, nprocs, args, prefix in contenders:
+        out = tmp_path / label.replace(" ", "_").replace(",", "")
+        proc = run_deck(prefix + deck, out, nprocs=nprocs, args=args)
         th = parse_thermo(proc.stdout)[-1]
         p = np.stack([th["v_px"], th["v_py"], th["v_pz"]], axis=1)
-        assert np.abs(p - p[0]).max() < 1e-10, (label, p)
+        if flow == "rest":
+            assert np.abs(p - p[0]).max() < 1e-10, (label, p)
         runs[label] = np.loadtxt(out / "final.dump", skiprows=9)
     ref = runs.pop("1 rank")
     for label, data in runs.items():
         diff = np.abs(data - ref).max()
-        print(f"\nMEASURED shardlow/rot max difference vs 1 rank after 20 steps, {label}: {diff:.2g}")
+        print(f"\nMEASURED shardlow/rot {flow}: max difference vs 1 rank after 20 steps, {label}: {diff:.2g}")
         # the same pair updates in the same order everywhere: only the summation order
         # of the conservative pair forces differs (round-off, grown over 20 steps); a pair
         # swept twice, missed or out of order would differ by ~1e-3
