@@ -26,8 +26,25 @@ from dpdrot.decks import MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, solvent_box  # no
 SOLVENT_PAIR = "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
 
 
-def solvent(plugin, L, steps):
-    return solvent_box(plugin, L=L, seed=8191) + SOLVENT_PAIR + f"""fix 1 all nve/sphere
+# the same interactions in one style and in two (calibrated set, potentials/suspension.lmp)
+CALIBRATED_FUSED = """pair_style dpd/rot 1.0 1.0 34387
+pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
+pair_coeff 1 2 350.0 500 1800 0.25 1.33 exp 3.0
+pair_coeff 2 2 1500.0 0.045 0.045 0.25 2.05 exp 1.0
+"""
+CALIBRATED_OVERLAY = """pair_style hybrid/overlay dpd/rot 1.0 1.0 34387 exp/colloid 1.0
+pair_coeff 1 1 dpd/rot 25.0 4.5 4.5 0.25 1.0
+pair_coeff 1 2 dpd/rot 0.0 500 1800 0.25 1.33
+pair_coeff 2 2 dpd/rot 0.0 0.045 0.045 0.25 2.05
+pair_coeff 1 2 exp/colloid 350.0 3.0 1.33
+pair_coeff 2 2 exp/colloid 1500.0 1.0 2.05
+"""
+# standard DPD (s = 1, no rotation) for the size series: how LAMMPS's own pair style scales
+STOCK_PAIR = "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5\n"
+
+
+def solvent(plugin, L, steps, pair=SOLVENT_PAIR):
+    return solvent_box(plugin, L=L, seed=8191) + pair + f"""fix 1 all nve/sphere
 timestep 0.005
 thermo {steps}
 run 100
@@ -98,20 +115,26 @@ def main():
     out = Path(args.out)
     lines = []
 
-    med, _ = alternate(build, {"fused": (suspension(build.plugin, MIXTURE_PAIRS, 1000), {}),
-                               "overlay": (suspension(build.plugin, MIXTURE_PAIRS_OVERLAY, 1000), {})},
-                       args.repeats, out / "fused")
-    lines.append(f"fused dpd/rot exp b vs hybrid/overlay, phi = 0.3, L = 12: "
-                 f"{med['fused']:.2f} s vs {med['overlay']:.2f} s -> {med['overlay'] / med['fused']:.2f}x faster")
+    for name, pairs in (("provisional set", (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY)),
+                        ("calibrated set", (CALIBRATED_FUSED, CALIBRATED_OVERLAY))):
+        med, _ = alternate(build, {"fused": (suspension(build.plugin, pairs[0], 1000), {}),
+                                   "overlay": (suspension(build.plugin, pairs[1], 1000), {})},
+                           args.repeats, out / f"fused_{name.split()[0]}")
+        lines.append(f"fused dpd/rot exp b vs hybrid/overlay, phi = 0.3, L = 12, {name}: "
+                     f"{med['fused']:.2f} s vs {med['overlay']:.2f} s -> "
+                     f"{med['overlay'] / med['fused']:.2f}x faster")
 
+    # the same number of atom-steps (8e6) at every size, after 100 steps of start-up
     sizes = {"3k": 10.0, "24k": 20.0, "100k": 32.2, "400k": 51.1}
-    steps = {"3k": 2000, "24k": 300, "100k": 80, "400k": 20}
-    med, n = alternate(build, {k: (solvent(build.plugin, L, steps[k]), {}) for k, L in sizes.items()},
-                       args.repeats, out / "size")
-    per = {k: med[k] / (n[k] * steps[k]) * 1e9 for k in sizes}
-    base = per["3k"]
-    lines.append("cost per atom-step (full dpd/rot, s = 0.25): " + ", ".join(
-        f"{k} ({n[k]} atoms) {per[k]:.0f} ns ({per[k] / base:.2f})" for k in sizes))
+    steps = {"3k": 2700, "24k": 330, "100k": 80, "400k": 20}
+    per = {}
+    for style, pair in (("dpd/rot", SOLVENT_PAIR), ("stock dpd", STOCK_PAIR)):
+        med, n = alternate(build, {k: (solvent(build.plugin, L, steps[k], pair), {})
+                                   for k, L in sizes.items()}, args.repeats, out / "size")
+        per[style] = {k: med[k] / (n[k] * steps[k]) * 1e9 for k in sizes}
+        base = per[style]["3k"]
+        lines.append(f"cost per atom-step ({style}): " + ", ".join(
+            f"{k} ({n[k]} atoms) {per[style][k]:.0f} ns ({per[style][k] / base:.2f})" for k in sizes))
 
     deck = solvent(build.plugin, 22.0, 300)
     med, _ = alternate(build, {"1 rank": (deck, {}), "2 ranks": (deck, {"nprocs": 2}),
@@ -124,10 +147,12 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     (out / "scaling.txt").write_text("\n".join(lines) + "\n")
     with open(out / "scaling.csv", "w") as fh:
-        fh.write("size,atoms,ns_per_atom_step\n")
-        fh.writelines(f"{k},{n[k]},{per[k]:.2f}\n" for k in sizes)
+        fh.write("pair_style,size,atoms,ns_per_atom_step\n")
+        fh.writelines(f"{st},{k},{n[k]},{per[st][k]:.2f}\n" for st in per for k in sizes)
     fig, ax = plt.subplots(figsize=(5, 4))
-    ax.semilogx([n[k] for k in sizes], [per[k] for k in sizes], "o-")
+    for st in per:
+        ax.semilogx([n[k] for k in sizes], [per[st][k] for k in sizes], "o-", label=st)
+    ax.legend()
     ax.set_xlabel("atoms")
     ax.set_ylabel("ns per atom-step")
     ax.set_ylim(0, None)

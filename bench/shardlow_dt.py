@@ -1,18 +1,24 @@
 #!/usr/bin/python3
-"""Time step against error and cost: fix shardlow/rot (exact pair friction) against
-fix mvv/rot (explicit, lambda 0.5) on the calibrated suspension, and the solvent
-viscosity of shardlow/rot at large steps against the small-step value.
+"""Run time against error: the time step of each integrator against the error in the
+translational and rotational temperatures of solvent and colloids and in the solvent
+viscosity, and the wall time per unit of simulated time.
 
-  /usr/bin/python3 bench/shardlow_dt.py [--time 4] [--L 10] [--phi 0.1] [--out DIR]
+  /usr/bin/python3 bench/shardlow_dt.py [--setup calibrated|planning] [--phi 0.3] [--L 10]
+      [--time 4] [--integrators nve/sphere,mvv/rot,mvv/rot-0.65,shardlow/rot] [--np 1]
+      [--no-viscosity] [--out DIR]
 
-For each integrator and dt: the translational and rotational temperatures of solvent and
-colloids (block averages), or the error that stopped the run; wall time per step and per
-unit of simulated time. The cost ratio per step is measured separately, alternating the
-two integrators (A B A B) at the same dt, median of 3. The viscosity is from reverse
-Poiseuille flow (velocity profile) of the pure solvent. Writes shardlow_dt.csv and
-shardlow_dt.png."""
+Setups: `calibrated` is the suspension of potentials/suspension.lmp built by
+examples/common/suspension.lmp at --phi; `planning` is the mixture the shardlow/rot issue was
+planned on (10 colloids in a 10^3 box, R = 0.98, m = 10, cs repulsion a = 30, b = 3, rc =
+1.6; the paper's frictions). For each integrator and dt: the four temperatures (block
+averages) or the error that stopped the run, and the wall time per time unit. The cost per
+step of shardlow/rot against mvv/rot is measured at the same dt (same neighbor-list
+rebuilds), alternating them (A B A B), median of 3 LAMMPS loop times. The viscosity is that
+of the pure solvent from reverse Poiseuille flow (L = 8, 60 time units) against mvv/rot at
+dt = 0.0005. Writes shardlow_dt.csv and shardlow_dt.png."""
 
 import argparse
+import re
 import sys
 import time
 from pathlib import Path
@@ -28,32 +34,50 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from dpdrot import Build, LammpsError, block_average, parse_thermo, run_deck  # noqa: E402
-from dpdrot.decks import GROUP_TEMPERATURES  # noqa: E402
+from dpdrot.decks import GROUP_TEMPERATURES, MIXTURE_PAIRS, mixture  # noqa: E402
 from dpdrot.solvent import rpf  # noqa: E402
 
 VARS = dict(potentials=REPO / "potentials", examples=REPO / "examples")
-INTEGRATORS = {"mvv/rot": "fix 1 all mvv/rot\n",
+INTEGRATORS = {"nve/sphere": "fix 1 all nve/sphere\n",
+               "mvv/rot": "fix 1 all mvv/rot\n",
+               "mvv/rot-0.65": "fix 1 all mvv/rot lambda 0.65\n",
                "shardlow/rot": "fix 0 all shardlow/rot\nfix 1 all mvv/rot\n"}
+# the same integrators as the style part of "fix 1 all <style>" (solvent.rpf)
+RPF_FIX = {"nve/sphere": "nve/sphere", "mvv/rot": "mvv/rot", "mvv/rot-0.65": "mvv/rot lambda 0.65",
+           "shardlow/rot": "shardlow/rot\nfix 1b all mvv/rot"}
 DTS = (0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01)
 TEMPS = ("c_ts", "c_rs", "c_tc", "c_rc")
+VISC_DTS = (0.001, 0.002, 0.005)
 
 
-def build_data(out, L, phi):
+def build_data(build, out, setup, L, phi):
     out.mkdir(parents=True, exist_ok=True)
-    run_deck(f"""include {REPO}/examples/common/suspension_init.lmp
+    if setup == "calibrated":
+        run_deck(f"""include {REPO}/examples/common/suspension_init.lmp
 variable L index {L}
 variable phi index {phi}
 include {REPO}/examples/common/suspension.lmp
 write_data start.data nocoeff
 """, out, variables=VARS)
+    else:
+        run_deck(mixture(build.plugin, L=L, ncol=10) + """neighbor 0.3 bin
+fix 1 all nve/limit 0.005
+timestep 0.0002
+run 2000
+write_data start.data nocoeff
+""", out)
     return out / "start.data"
 
 
-def deck(data, integrator, dt, steps, equil, every):
+def pairs(setup):
+    return (f"include {REPO}/potentials/suspension.lmp\n" if setup == "calibrated"
+            else MIXTURE_PAIRS)
+
+
+def deck(data, setup, integrator, dt, steps, equil, every):
     return f"""include {REPO}/examples/common/suspension_init.lmp
 read_data {data}
-include {REPO}/potentials/suspension.lmp
-group sol type 1
+{pairs(setup)}group sol type 1
 group col type 2
 {INTEGRATORS[integrator]}{GROUP_TEMPERATURES}thermo_style custom step c_ts c_rs c_tc c_rc
 timestep {dt}
@@ -63,44 +87,50 @@ run {steps}
 """
 
 
-def timed(data, out, integrator, dt, steps, nprocs):
-    start = time.perf_counter()
-    proc = run_deck(deck(data, integrator, dt, steps, 0, steps), out, nprocs=nprocs)
-    return time.perf_counter() - start, proc
+def loop_time(stdout):
+    return float(re.findall(r"Loop time of ([0-9.eE+-]+) on", stdout)[-1])
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--setup", choices=("calibrated", "planning"), default="calibrated")
     ap.add_argument("--time", type=float, default=4.0, help="time units per run")
     ap.add_argument("--L", type=float, default=10.0)
-    ap.add_argument("--phi", type=float, default=0.1)
-    ap.add_argument("--np", type=int, default=2)
+    ap.add_argument("--phi", type=float, default=0.3)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--integrators", default=",".join(INTEGRATORS))
+    ap.add_argument("--no-viscosity", action="store_true")
     ap.add_argument("--out", default=str(REPO / "build/bench/shardlow_dt"))
     args = ap.parse_args()
-    Build.find()
-    out = Path(args.out)
-    data = build_data(out / "data", args.L, args.phi)
+    build = Build.find()
+    chosen = args.integrators.split(",")
+    out = Path(args.out) / args.setup
+    data = build_data(build, out / "data", args.setup, args.L, args.phi)
+    print(f"setup {args.setup} (L = {args.L:g}" + (f", phi = {args.phi:g}" if args.setup ==
+          "calibrated" else ", 10 colloids") + f"), {args.np} rank(s)", flush=True)
 
-    # cost per step, alternated
-    steps = 500
-    ratios = []
+    # cost per step at the same dt, alternated
+    steps, ratios = 1000, []
     for rep in range(3):
-        t_mvv, _ = timed(data, out / "cost", "mvv/rot", 0.0002, steps, args.np)
-        t_sh, _ = timed(data, out / "cost", "shardlow/rot", 0.0002, steps, args.np)
-        ratios.append(t_sh / t_mvv)
+        t = {}
+        for integrator in ("mvv/rot", "shardlow/rot"):
+            proc = run_deck(deck(data, args.setup, integrator, 0.0002, steps, 0, steps),
+                            out / "cost", nprocs=args.np)
+            t[integrator] = loop_time(proc.stdout)
+        ratios.append(t["shardlow/rot"] / t["mvv/rot"])
     ratio = float(np.median(ratios))
-    print(f"cost per step, shardlow/rot over mvv/rot (same dt, {steps} steps, median of 3): "
-          f"{ratio:.2f} ({', '.join(f'{r:.2f}' for r in ratios)})", flush=True)
+    print(f"cost per step, shardlow/rot over mvv/rot (dt 0.0002 for both, {steps} steps, median "
+          f"of 3 alternated): {ratio:.2f} ({', '.join(f'{r:.2f}' for r in ratios)})", flush=True)
 
     rows = []
-    for integrator in INTEGRATORS:
+    for integrator in chosen:
         for dt in DTS:
             nsteps = int(round(args.time / dt))
             equil = int(round(0.5 / dt))
             every = max(1, nsteps // 400)
             start = time.perf_counter()
             try:
-                proc = run_deck(deck(data, integrator, dt, nsteps, equil, every),
+                proc = run_deck(deck(data, args.setup, integrator, dt, nsteps, equil, every),
                                 out / f"{integrator.replace('/', '_')}_{dt}", nprocs=args.np)
             except LammpsError as err:
                 print(f"{integrator:13s} dt {dt:<7g} stopped: {err}", flush=True)
@@ -116,29 +146,37 @@ def main():
             rows.append((integrator, dt, "ok", *[v for k in TEMPS for v in (T[k].mean, T[k].sem)],
                          per_time))
 
-    # solvent viscosity at large steps (reverse Poiseuille, L = 8, 60 time units)
     visc = []
-    for integrator, dt in (("mvv/rot", 0.001), ("shardlow/rot", 0.002), ("shardlow/rot", 0.005),
-                           ("shardlow/rot", 0.01)):
-        fix = "mvv/rot" if integrator == "mvv/rot" else "shardlow/rot\nfix 1b all mvv/rot"
-        _, _, eta, se = rpf(Build.find(), out / f"rpf_{integrator.replace('/', '_')}_{dt}", 8.0,
-                            int(60 / dt), fix, 0.3, dt, nprocs=args.np)
-        visc.append((integrator, dt, eta, se))
-        print(f"solvent viscosity (RPF) {integrator:13s} dt {dt:<6g} {eta:.3f} +- {se:.3f}"
-              + (f"  ({(eta / visc[0][2] - 1) * 100:+.1f} % of the mvv/rot dt 0.001 value)"
-                 if visc[0] is not visc[-1] else ""), flush=True)
+    if not args.no_viscosity:
+        ref = rpf(build, out / "rpf_ref", 8.0, int(60 / 0.0005), "mvv/rot", 0.3, 0.0005,
+                  nprocs=args.np)[2:]
+        print(f"solvent viscosity (RPF, L = 8, 60 time units) mvv/rot dt 0.0005 (reference): "
+              f"{ref[0]:.3f} +- {ref[1]:.3f}", flush=True)
+        for integrator in chosen:
+            fix = RPF_FIX[integrator]
+            for dt in VISC_DTS:
+                try:
+                    _, _, eta, se = rpf(build, out / f"rpf_{integrator.replace('/', '_')}_{dt}",
+                                        8.0, int(60 / dt), fix, 0.3, dt, nprocs=args.np)
+                except LammpsError as err:
+                    print(f"solvent viscosity {integrator:13s} dt {dt:<6g} stopped: {err}", flush=True)
+                    continue
+                dev = eta / ref[0] - 1
+                visc.append((integrator, dt, eta, se, dev))
+                print(f"solvent viscosity {integrator:13s} dt {dt:<6g} {eta:.3f} +- {se:.3f} "
+                      f"({100 * dev:+.1f} % of the reference)", flush=True)
 
     with open(out / "shardlow_dt.csv", "w") as fh:
         fh.write("integrator,dt,status," + ",".join(f"{k[2:]},{k[2:]}_sem" for k in TEMPS)
                  + ",wall_per_time_unit\n")
         for r in rows:
             fh.write(",".join(str(v) for v in r) + "\n")
-        fh.write("\nintegrator,dt,eta_rpf,eta_sem\n")
-        fh.writelines(f"{a},{b},{c:.5g},{d:.3g}\n" for a, b, c, d in visc)
-        fh.write(f"\ncost_ratio_per_step,{ratio:.4g}\n")
+        fh.write("\nintegrator,dt,eta_rpf,eta_sem,deviation\n")
+        fh.writelines(f"{a},{b},{c:.5g},{d:.3g},{e:.4f}\n" for a, b, c, d, e in visc)
+        fh.write(f"\ncost_ratio_per_step_same_dt,{ratio:.4g}\n")
 
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    for integrator, marker in (("mvv/rot", "o"), ("shardlow/rot", "s")):
+    for integrator, marker in zip(chosen, "o^vs"):
         sel = [r for r in rows if r[0] == integrator and r[2] == "ok"]
         err = [max(abs(r[3 + 2 * k] - 1) for k in range(4)) for r in sel]
         ax.loglog([r[-1] for r in sel], err, marker + "-", label=integrator)
@@ -147,10 +185,19 @@ def main():
     ax.axhline(0.01, color="k", ls=":", label="1 %")
     ax.set_xlabel("wall time per unit of simulated time (s)")
     ax.set_ylabel("max |kT - 1| over the four temperatures")
-    ax.legend()
-    ax.set_title("Run time against temperature error")
+    ax.legend(fontsize=8)
+    ax.set_title(f"Run time against temperature error ({args.setup})")
     fig.tight_layout()
     fig.savefig(out / "shardlow_dt.png", dpi=120)
+
+    # the cheapest setting that holds 1 % in every kT and 3 % in the solvent viscosity
+    good_eta = {(i, d) for i, d, _, _, e in visc if abs(e) < 0.03}
+    ok = [r for r in rows if r[2] == "ok" and max(abs(r[3 + 2 * k] - 1) for k in range(4)) < 0.01
+          and (args.no_viscosity or any((r[0], d) in good_eta for d in VISC_DTS if d >= r[1]))]
+    if ok:
+        best = min(ok, key=lambda r: r[-1])
+        print(f"cheapest setting within 1 % in kT (and 3 % in eta at that or a larger step): "
+              f"{best[0]} dt {best[1]:g}, {best[-1]:.1f} s per time unit")
     print(f"wrote {out / 'shardlow_dt.csv'} and {out / 'shardlow_dt.png'}")
 
 

@@ -21,6 +21,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "neighbor.h"
 #include "pair.h"
 #include "update.h"
 
@@ -143,6 +144,7 @@ void FixMVVRot::reset_dt()
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
   dtl = lambda * update->dt * force->ftm2v;
+  runaway_vsq = neighbor->skin > 0.0 ? std::pow(neighbor->skin / update->dt, 2) : HUGE_VAL;
 }
 
 /* ----------------------------------------------------------------------
@@ -235,16 +237,18 @@ void FixMVVRot::final_integrate()
       kick(omega[i], dtfrotate / rr, torque[i]);
       copy3(fstore[i] + 3, torque[i]);
     }
-    check_finite(i);
+    check_state(i);
   }
   stored_step = update->ntimestep;
 }
 
 /* ----------------------------------------------------------------------
-   a blow-up stops the run with a clear message instead of spreading NaN
+   a blow-up stops the run with a clear message instead of spreading NaN: a non-finite
+   state, or an atom that would cross more than the neighbor skin in one step (the
+   neighbor lists can then miss pairs; thermal speeds are far below it)
 ------------------------------------------------------------------------- */
 
-void FixMVVRot::check_finite(int i) const
+void FixMVVRot::check_state(int i) const
 {
   const double *v = atom->v[i];
   const double *w = atom->omega[i];
@@ -253,6 +257,12 @@ void FixMVVRot::check_finite(int i) const
                "Fix mvv/rot: non-finite velocity or spin of atom {} at step {} "
                "(time step too large for the frictions?)",
                atom->tag[i], update->ntimestep);
+  const double vsq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  if (vsq > runaway_vsq)
+    error->one(FLERR,
+               "Fix mvv/rot: atom {} at step {} moves {:.3g} per step, more than the neighbor "
+               "skin {}: the run has blown up (time step too large for the frictions?)",
+               atom->tag[i], update->ntimestep, std::sqrt(vsq) * dtv, neighbor->skin);
 }
 
 /* ---------------------------------------------------------------------- */

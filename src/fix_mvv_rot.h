@@ -43,6 +43,7 @@ class FixMVVRot : public Fix {
   double lambda;       // prediction weight of the new velocity
   double inertia;      // I = inertia * m * R^2
   double dtv, dtf, dtl;
+  double runaway_vsq;    // (skin / dt)^2: a faster atom outruns the neighbor list
   bool rotate;         // integrate spins (off when no pair can exert a torque)
   bool use_stored;     // first step after a setup continues from the stored forces
   bool first_step;     // the next initial_integrate is the first of a run
@@ -54,7 +55,7 @@ class FixMVVRot : public Fix {
   // they let a later run or a restart continue exactly.
   double **fstore;
 
-  void check_finite(int i) const;
+  void check_state(int i) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -331,13 +331,28 @@ void FixShardlowRot::initial_integrate(int vflag)
     dw.assign(3 * atom->nmax, 0.0);
   }
   const double dt = update->dt;
+  // a scene pays only for what it uses: one rank has no ghost canonical copies, a
+  // box at rest no image velocities, most steps no virial
+  using Sweep = void (FixShardlowRot::*)(int, double);
+  static constexpr Sweep sweeps[8] = {
+      &FixShardlowRot::sweep_colour<false, false, false>,
+      &FixShardlowRot::sweep_colour<false, false, true>,
+      &FixShardlowRot::sweep_colour<false, true, false>,
+      &FixShardlowRot::sweep_colour<false, true, true>,
+      &FixShardlowRot::sweep_colour<true, false, false>,
+      &FixShardlowRot::sweep_colour<true, false, true>,
+      &FixShardlowRot::sweep_colour<true, true, false>,
+      &FixShardlowRot::sweep_colour<true, true, true>};
+  const Sweep sweep_fn =
+      sweeps[4 * ghost_pairs + 2 * (domain->deform_vremap != 0) + (vflag_global != 0)];
   for (int colour = 0; colour < ncolours; colour++) {
     if (ghost_pairs) comm->forward_comm(this);
-    sweep_colour(colour, dt);
+    (this->*sweep_fn)(colour, dt);
     if (ghost_pairs) comm->reverse_comm(this);
   }
 }
 
+template <bool GHOSTS, bool VREMAP, bool VIRIAL>
 void FixShardlowRot::sweep_colour(int colour, double dt)
 {
   const double *const *const x = atom->x;
@@ -352,7 +367,6 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
   const uint64_t step = static_cast<uint64_t>(update->ntimestep);
   const double inv_dt = 1.0 / dt;
   // Lees-Edwards: a periodic image moves with the box (fix deform remap v)
-  const bool vremap = domain->deform_vremap;
   const double *const h_rate = domain->h_rate;
   const int deform_bit = domain->deform_groupbit;
   auto add_image_velocity = [&](const int8_t *n, double sign, double *u) {
@@ -362,8 +376,8 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
   };
   // an owned copy changes in place; a ghost canonical copy collects its increment
   auto kick = [&](int c, const double *dvel, const double *dspin) {
-    double *vc = c < nlocal ? v[c] : &dv[3 * c];
-    double *wc = c < nlocal ? omega[c] : &dw[3 * c];
+    double *vc = (!GHOSTS || c < nlocal) ? v[c] : &dv[3 * c];
+    double *wc = (!GHOSTS || c < nlocal) ? omega[c] : &dw[3 * c];
     for (int d = 0; d < 3; d++) {
       vc[d] += dvel[d];
       wc[d] += dspin[d];
@@ -386,11 +400,16 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
     // ghost canonical copies carry the increments of this colour in dv, dw (owned ones
     // have zero there)
     for (int d = 0; d < 3; d++) {
-      ps.dv[d] = (v[ci][d] + dv[3 * ci + d]) - (v[cj][d] + dv[3 * cj + d]);
-      ps.wi[d] = omega[ci][d] + dw[3 * ci + d];
-      ps.wj[d] = omega[cj][d] + dw[3 * cj + d];
+      ps.dv[d] = v[ci][d] - v[cj][d];
+      ps.wi[d] = omega[ci][d];
+      ps.wj[d] = omega[cj][d];
+      if (GHOSTS) {
+        ps.dv[d] += dv[3 * ci + d] - dv[3 * cj + d];
+        ps.wi[d] += dw[3 * ci + d];
+        ps.wj[d] += dw[3 * cj + d];
+      }
     }
-    if (vremap) {
+    if (VREMAP) {
       if (mask[ci] & deform_bit) add_image_velocity(sp.img_i, 1.0, ps.dv);
       if (mask[cj] & deform_bit) add_image_velocity(sp.img_j, -1.0, ps.dv);
     }
@@ -421,7 +440,7 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
     }
     kick(ci, dvel_i, dspin_i);
     kick(cj, dvel_j, dspin_j);
-    if (vflag_global) {
+    if (VIRIAL) {
       // the impulse over the step acts as the mean force J/dt along r_ij
       virial[0] += ps.del[0] * J[0] * inv_dt;
       virial[1] += ps.del[1] * J[1] * inv_dt;

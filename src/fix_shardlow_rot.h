@@ -72,7 +72,9 @@ class FixShardlowRot : public Fix {
   double required_ghost_cutoff() const;
   int cell_count(double width) const;
   void build_sweep();
-  void sweep_colour(int colour, double dt);
+  // GHOSTS: canonical copies may be ghosts (several ranks); VREMAP: Lees-Edwards image
+  // velocities; VIRIAL: accumulate the impulse virial
+  template <bool GHOSTS, bool VREMAP, bool VIRIAL> void sweep_colour(int colour, double dt);
 };
 
 }    // namespace LAMMPS_NS

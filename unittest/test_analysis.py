@@ -153,3 +153,27 @@ def test_plane_pair_distribution_of_ideal_gas_and_of_a_lattice():
     at = lambda u, v: g[np.argmin(abs(c - u)), np.argmin(abs(c - v))]
     assert at(2, 0) > 0 and at(0, -2) > 0 and at(2, 2) > 0 and at(-2, -2) > 0
     assert at(1, 1) == 0 and at(0, 0) == 0 and at(1, 0) == 0 and at(3, 0) == 0
+
+
+def test_empirical_viscosities_and_lees_edwards_estimate():
+    from dpdrot.rheology import EMPIRICAL, bicerano, lees_edwards_viscosity, ratio_error
+    # every empirical law starts with Einstein's 1 + 2.5 phi (Bicerano's with 1.6 / 0.65)
+    phi = 1e-4
+    for name, fn in EMPIRICAL.items():
+        assert fn(0.0) == pytest.approx(1.0)
+        slope = (fn(phi) - 1) / phi
+        assert slope == pytest.approx(2.5, rel=0.02), name
+    assert bicerano(0.5) == pytest.approx((1 - 0.5 / 0.65) ** -2 * (1 - 0.2 / 0.65 + 0.34 * (0.5 / 0.65) ** 2))
+    # white stress noise around -eta * rate: the estimate recovers eta and its error
+    rng = np.random.default_rng(4)
+    rate, eta, sd, n = 0.02, 7.0, 0.05, 4000
+    ests, errs = [], []
+    for _ in range(30):
+        e, de = lees_edwards_viscosity(-eta * rate + sd * rng.normal(size=n), rate)
+        ests.append(e)
+        errs.append(de)
+    expected = sd / rate / np.sqrt(n)
+    assert np.mean(errs) == pytest.approx(expected, rel=0.1)
+    assert np.mean(ests) == pytest.approx(eta, abs=3 * expected / np.sqrt(30))
+    r, dr = ratio_error(6.0, 0.3, 2.0, 0.1)
+    assert r == 3.0 and dr == pytest.approx(3.0 * np.hypot(0.05, 0.05))

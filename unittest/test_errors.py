@@ -128,6 +128,9 @@ CASES = [
     ("mvv_lambda_negative", ROT_OK + "fix 1 all mvv/rot lambda -0.65\n",
      "lambda -0.65 must be in (0, 1]"),
     ("mvv_group_missing", ROT_OK + "fix 1 colloids mvv/rot\n", "Could not find fix group ID"),
+    # a runaway atom (0.5 per step against a skin of 0.3) stops the run, finite or not
+    ("mvv_runaway_atom", ROT_OK + "fix 1 all mvv/rot\ngroup one id 1\nvelocity one set 500 0 0\n"
+     "timestep 0.001\nrun 5\n", "per step, more than the neighbor skin 0.3"),
     # --- fix shardlow/rot
     ("shardlow_wrong_atom_style", box("atomic") + "pair_style dpd 1.0 1.0 1\n"
      "pair_coeff * * 25 4.5\nfix s all shardlow/rot\n", "requires atom_style sphere"),

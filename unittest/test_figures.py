@@ -49,3 +49,29 @@ def test_calibration_quick(build, tmp_path):
     (rpf, rpf_se), (le, le_se) = rows["eta_s_rpf"], rows["eta_s_le"]
     assert abs(rpf - le) < 3 * np.hypot(rpf_se, le_se), out
     assert rows["D0"][0] > 0 and (tmp_path / "calibration.png").stat().st_size > 10000
+
+
+def test_fig04_viscosity_quick(build, tmp_path):
+    """Lees-Edwards viscosity of the calibrated suspension (L = 8, 100 time units per
+    point): eta_r rises with phi, lies near Bicerano at phi = 0.3 with rotation, and the
+    standard-DPD series (gammaS = 0) lies far below it (the paper's Fig. 4 claim)."""
+    out = run_example("fig04-viscosity", tmp_path)
+    assert (tmp_path / "fig04.png").stat().st_size > 10000
+    rows = {}
+    for line in (tmp_path / "fig04.csv").read_text().splitlines()[1:]:
+        f = line.split(",")
+        rows[(f[0], round(float(f[1]), 1))] = [float(v) for v in f[1:]]
+    col = {n: k - 1 for k, n in enumerate(
+        "series,phi,phi_over_phim,Pe,shear_rate,dt,L,time_units,eta,eta_se,eta_r,eta_r_se,"
+        "bicerano,deviation,main".split(","))}
+    rot1, rot3, std3 = rows[("rot", 0.1)], rows[("rot", 0.3)], rows[("std", 0.3)]
+    er = lambda r: (r[col["eta_r"]], r[col["eta_r_se"]])  # noqa: E731
+    (a, da), (b, db), (c, dc) = er(rot1), er(rot3), er(std3)
+    assert max(da, db, dc) < 0.3, out          # the run resolves the effect
+    assert b - a > 3 * np.hypot(da, db), out   # rises with phi
+    # with rotation: Bicerano within 25 % beyond 3 standard errors (L = 8 and 100 time
+    # units; measured -12 %); without it, below by far more than the errors
+    ref = rot3[col["bicerano"]]
+    assert abs(b - ref) < 0.25 * ref + 3 * db, out
+    assert b - c > 4 * np.hypot(db, dc), out
+    assert c < 0.75 * ref, out

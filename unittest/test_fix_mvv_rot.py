@@ -35,11 +35,15 @@ def test_lambda_half_is_nve_sphere_bit_for_bit(build, tmp_path, mixture_data):
     assert np.abs(ref[:, 7:10]).max() > 0.1    # spins did evolve
     for name, got in states.items():
         assert np.array_equal(got, ref), name
-    # and lambda = 0.65 is a different integrator
+    # and lambda = 0.65 is a different integrator (10 steps: with these frictions it is
+    # unstable at this dt, and fix mvv/rot stops it once an atom outruns the skin)
     d = tmp_path / "l065"
     run_deck(from_data(build.plugin, mixture_data, "mvv/rot lambda 0.65")
-             + dump_positions("final.dump", 200) + "run 200\n", d)
-    assert not np.array_equal(read_last_dump(d / "final.dump"), ref)
+             + dump_positions("final.dump", 10) + "run 10\n", d)
+    d2 = tmp_path / "l050"
+    run_deck(from_data(build.plugin, mixture_data, "mvv/rot")
+             + dump_positions("final.dump", 10) + "run 10\n", d2)
+    assert not np.array_equal(read_last_dump(d / "final.dump"), read_last_dump(d2 / "final.dump"))
 
 
 def test_angular_momentum_conserved_lambda_065(build, tmp_path):

@@ -1,0 +1,134 @@
+#!/usr/bin/python3
+"""Figure 4: zero-shear relative viscosity against phi/phi_m (phi_m = 0.65) for the
+rotational (calibrated) and the standard (gammaS = 0) series, against Batchelor, Eilers,
+Krieger-Dougherty and Bicerano. eta = -<P_xy>/gdot from the Lees-Edwards runs, block
+standard errors; eta_r = eta / eta(solvent, same integrator and step). Writes fig04.png and
+fig04.csv and prints each point's deviation from Bicerano."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+import matplotlib  # noqa: E402
+
+from dpdrot.rheology import (EMPIRICAL, PHI_M, bicerano, lees_edwards_viscosity,  # noqa: E402
+                             ratio_error)
+from dpdrot.runner import read_ave_time  # noqa: E402
+from dpdrot.stats import block_average  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+LABELS = {"rot": "DPD-ROT (rotation, calibrated set)", "std": "standard DPD (gammaS = 0)"}
+
+
+def read_cases(run):
+    cases = []
+    for line in (run / "cases.txt").read_text().split("\n"):
+        if not line.strip():
+            continue
+        series, phi, phi_actual, Pe, gdot, dt, L, nc, name = line.split()
+        series = "rot" if series == "sol" else series
+        names, data = read_ave_time(run / name)
+        col = {n: k for k, n in enumerate(names)}
+        eta, eta_se = lees_edwards_viscosity(data[:, col["c_p[4]"]], float(gdot))
+        t_sol = block_average(data[:, col["c_tsol"]], 10)
+        t_col = block_average(data[:, col["c_tcol"]], 10) if int(nc) else None
+        cases.append(dict(series=series, phi=float(phi_actual), Pe=float(Pe), gdot=float(gdot),
+                          dt=float(dt), L=float(L), nc=int(nc), eta=eta, eta_se=eta_se,
+                          time=data.shape[0], t_sol=t_sol, t_col=t_col))
+    return cases
+
+
+def main(run_dir=".", mode="quick"):
+    run = Path(run_dir)
+    cases = read_cases(run)
+    solvent = [c for c in cases if c["nc"] == 0]
+    if not solvent:
+        raise SystemExit("fig04: no solvent case (phi = 0) in cases.txt")
+    # each suspension is divided by the solvent of its own series (gammaS = 0 changes the
+    # solvent too) and step, else of its series
+    solvent_of = {}
+    for c in reversed(solvent):
+        solvent_of[(c["series"], c["dt"])] = solvent_of[c["series"]] = c
+    sol = solvent[0]
+    print(f"Figure 4: Lees-Edwards viscosity, L = {sol['L']:g}")
+    for c in solvent:
+        print(f"  {c['series']} solvent eta_s = {c['eta']:.3f} +- {c['eta_se']:.3f} (dt {c['dt']:g}, "
+              f"gdot {c['gdot']:.3g}, {c['time']} time units, kT {c['t_sol']})")
+    rows = []
+    for c in cases:
+        if c["nc"] == 0:
+            continue
+        ref_sol = solvent_of.get((c["series"], c["dt"]), solvent_of.get(c["series"]))
+        if ref_sol is None:
+            raise SystemExit(f"fig04: no solvent case of series {c['series']}")
+        c["eta_r"], c["eta_r_se"] = ratio_error(c["eta"], c["eta_se"], ref_sol["eta"],
+                                                ref_sol["eta_se"])
+        ref = float(bicerano(c["phi"]))
+        c["bicerano"] = ref
+        c["dev"] = c["eta_r"] / ref - 1
+        print(f"  {c['series']} phi = {c['phi']:.3f} (phi/phi_m {c['phi'] / PHI_M:.3f}) "
+              f"Pe {c['Pe']:g} dt {c['dt']:g}: eta_r = {c['eta_r']:.3f} +- {c['eta_r_se']:.3f}; "
+              f"Bicerano {ref:.3f} ({100 * c['dev']:+.1f} %, "
+              f"{(c['eta_r'] - ref) / c['eta_r_se']:+.1f} SE); kT solvent {c['t_sol']}, "
+              f"colloid {c['t_col']}")
+        rows.append(c)
+
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    x = np.linspace(0, 0.95 * PHI_M, 200)
+    for (name, fn), ls in zip(EMPIRICAL.items(), ("-", "--", "-.", ":")):
+        ax.semilogy(x / PHI_M, fn(x), "k" + ls, lw=1, label=name)
+    # the first case of each (series, phi) is its point; later ones check Pe or dt
+    seen = set()
+    for c in rows:
+        key = (c["series"], round(c["phi"], 3))
+        c["main"] = key not in seen
+        seen.add(key)
+    for series, marker in (("rot", "o"), ("std", "s")):
+        for main, style in ((True, dict(fmt=marker, label=LABELS[series])),
+                            (False, dict(fmt=marker, mfc="none", label=f"{series}: Pe / dt checks"))):
+            pts = [c for c in rows if c["series"] == series and c["main"] == main]
+            if pts:
+                ax.errorbar([c["phi"] / PHI_M for c in pts], [c["eta_r"] for c in pts],
+                            yerr=[c["eta_r_se"] for c in pts], ms=5, capsize=2, **style)
+    ax.set_xlabel("phi / phi_m")
+    ax.set_ylabel("zero-shear relative viscosity")
+    ax.set_title(f"Relative viscosity (cf. paper Fig. 4), L = {sol['L']:g}, {mode}")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(run / "fig04.png", dpi=120)
+    with open(run / "fig04.csv", "w") as fh:
+        fh.write("series,phi,phi_over_phim,Pe,shear_rate,dt,L,time_units,eta,eta_se,eta_r,"
+                 "eta_r_se,bicerano,deviation,main\n")
+        for c in solvent:
+            fh.write(f"{c['series']},0,0,{c['Pe']:g},{c['gdot']:.6g},{c['dt']:g},{c['L']:g},"
+                     f"{c['time']},{c['eta']:.5g},{c['eta_se']:.3g},1,0,1,0,1\n")
+        for c in rows:
+            fh.write(f"{c['series']},{c['phi']:.5f},{c['phi'] / PHI_M:.5f},{c['Pe']:g},"
+                     f"{c['gdot']:.6g},{c['dt']:g},{c['L']:g},{c['time']},{c['eta']:.5g},"
+                     f"{c['eta_se']:.3g},{c['eta_r']:.5g},{c['eta_r_se']:.3g},"
+                     f"{c['bicerano']:.5g},{c['dev']:.4f},{int(c['main'])}\n")
+
+    # the plateau and step checks: the same (series, phi) at two Pe or two steps
+    for c in rows:
+        for d in rows:
+            same = c["series"] == d["series"] and abs(c["phi"] - d["phi"]) < 1e-3 and c is not d
+            pe_pair = c["Pe"] < d["Pe"] and c["dt"] == d["dt"]
+            dt_pair = c["Pe"] == d["Pe"] and c["dt"] < d["dt"]
+            if same and (pe_pair or dt_pair):
+                what = "Pe" if pe_pair else "dt"
+                diff = c["eta_r"] - d["eta_r"]
+                se = np.hypot(c["eta_r_se"], d["eta_r_se"])
+                print(f"  check {what}: {c['series']} phi {c['phi']:.3f}: "
+                      f"{what} {c[what]:g} -> {c['eta_r']:.3f}, {what} {d[what]:g} -> "
+                      f"{d['eta_r']:.3f}: difference {diff:+.3f} +- {se:.3f} ({diff / se:+.1f} SE)")
+    print("  paper: with rotation eta_r follows the empirical curves up to phi ~ 0.6; "
+          "without it (gammaS = 0) it is wrong from phi ~ 0.2; wrote fig04.png, fig04.csv")
+    return sol, rows
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:])

@@ -1,0 +1,45 @@
+"""Empirical zero-shear relative viscosities of hard-sphere suspensions (the paper's
+eqs 14-17, maximum packing phi_m = 0.65) and the Lees-Edwards viscosity estimate."""
+
+import numpy as np
+
+from .stats import block_average
+
+PHI_M = 0.65
+
+
+def batchelor(phi):
+    phi = np.asarray(phi, dtype=float)
+    return 1 + 2.5 * phi + 6.2 * phi**2
+
+
+def eilers(phi, phi_m=PHI_M):
+    phi = np.asarray(phi, dtype=float)
+    return (1 + 1.25 * phi / (1 - phi / phi_m)) ** 2
+
+
+def krieger_dougherty(phi, phi_m=PHI_M):
+    phi = np.asarray(phi, dtype=float)
+    return (1 - phi / phi_m) ** (-2.5 * phi_m)
+
+
+def bicerano(phi, phi_m=PHI_M):
+    x = np.asarray(phi, dtype=float) / phi_m
+    return (1 - x) ** -2 * (1 - 0.4 * x + 0.34 * x**2)
+
+
+EMPIRICAL = {"Batchelor": batchelor, "Eilers": eilers, "Krieger-Dougherty": krieger_dougherty,
+             "Bicerano": bicerano}
+
+
+def lees_edwards_viscosity(pxy, shear_rate, nblocks=20):
+    """eta = -<P_xy> / shear rate (LAMMPS's pressure is minus the stress) with its block
+    standard error, from a series of P_xy samples."""
+    s = block_average(-np.asarray(pxy, dtype=float) / shear_rate, nblocks)
+    return s.mean, s.sem
+
+
+def ratio_error(a, da, b, db):
+    """a / b and its standard error for independent a, b."""
+    r = a / b
+    return r, abs(r) * np.hypot(da / a, db / b)
