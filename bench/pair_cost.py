@@ -21,8 +21,8 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from dpdrot import Build, run_deck  # noqa: E402
-from dpdrot.decks import solvent_box  # noqa: E402
+from dpdrot import Build, block_average, parse_thermo, run_deck  # noqa: E402
+from dpdrot.decks import GROUP_TEMPERATURES, MIXTURE_PAIRS, mixture, solvent_box  # noqa: E402
 
 CONTENDERS = {
     "dpd": "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5",
@@ -44,6 +44,39 @@ thermo {steps}
 run 200
 run {steps}
 """
+
+
+def noise_temperatures(build, out):
+    """Translational and rotational kT with Gaussian and uniform noise: the solvent at dt
+    0.005 (L = 8, 20 time units) and the mixture with the paper's frictions at dt 1e-4
+    (L = 6, 8 colloids, 5 time units); block averages over 10 blocks."""
+    lines = []
+    for noise in ("gaussian", "uniform"):
+        pair = f"pair_style dpd/rot 1.0 1.0 2981 noise {noise}\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
+        th = parse_thermo(run_deck(solvent_box(build.plugin, L=8.0, seed=8191) + pair + """fix 1 all nve/sphere
+compute rs all temp/sphere dof rotate
+thermo_style custom step temp c_rs
+timestep 0.005
+run 400
+thermo 20
+run 4000
+""", out / f"kT_solvent_{noise}").stdout)[-1]
+        t, r = block_average(th["Temp"][1:], 10), block_average(th["c_rs"][1:], 10)
+        lines.append(f"noise {noise:8s} solvent dt 0.005: kT {t}, spin kT {r}")
+        pairs = MIXTURE_PAIRS.replace("34387\n", f"34387 noise {noise}\n", 1)
+        th = parse_thermo(run_deck(mixture(build.plugin, pairs=pairs) + GROUP_TEMPERATURES + """fix 1 all nve/sphere
+thermo_style custom step c_ts c_rs c_tc c_rc
+timestep 0.0001
+run 5000
+thermo 100
+run 50000
+""", out / f"kT_mixture_{noise}").stdout)[-1]
+        T = {k: block_average(th[k][1:], 10) for k in ("c_ts", "c_rs", "c_tc", "c_rc")}
+        lines.append(f"noise {noise:8s} mixture dt 1e-4: " + ", ".join(
+            f"{n} {T[k]}" for n, k in (("solvent", "c_ts"), ("solvent spin", "c_rs"),
+                                       ("colloid", "c_tc"), ("colloid spin", "c_rc"))))
+        print(lines[-2] + "\n" + lines[-1], flush=True)
+    return lines
 
 
 def loop_time(text):
@@ -88,7 +121,8 @@ def main():
     ax.set_xlabel("time per step / stock pair_style dpd")
     fig.tight_layout()
     fig.savefig(out / "pair_cost.png", dpi=110)
-    print(f"wrote {out / 'pair_cost.csv'} and {out / 'pair_cost.png'}")
+    (out / "noise_kT.txt").write_text("\n".join(noise_temperatures(build, out)) + "\n")
+    print(f"wrote {out / 'pair_cost.csv'}, {out / 'pair_cost.png'} and {out / 'noise_kT.txt'}")
 
 
 if __name__ == "__main__":

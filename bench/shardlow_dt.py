@@ -190,14 +190,16 @@ def main():
     fig.tight_layout()
     fig.savefig(out / "shardlow_dt.png", dpi=120)
 
-    # the cheapest setting that holds 1 % in every kT and 3 % in the solvent viscosity
+    # the cheapest setting that holds 1 % in every kT (within two standard errors: the
+    # colloid temperatures of short runs carry ~1 % noise) and 3 % in the solvent viscosity
     good_eta = {(i, d) for i, d, _, _, e in visc if abs(e) < 0.03}
-    ok = [r for r in rows if r[2] == "ok" and max(abs(r[3 + 2 * k] - 1) for k in range(4)) < 0.01
+    ok = [r for r in rows if r[2] == "ok"
+          and all(abs(r[3 + 2 * k] - 1) - 2 * r[4 + 2 * k] < 0.01 for k in range(4))
           and (args.no_viscosity or any((r[0], d) in good_eta for d in VISC_DTS if d >= r[1]))]
     if ok:
         best = min(ok, key=lambda r: r[-1])
-        print(f"cheapest setting within 1 % in kT (and 3 % in eta at that or a larger step): "
-              f"{best[0]} dt {best[1]:g}, {best[-1]:.1f} s per time unit")
+        print(f"cheapest setting within 1 % in kT (2 SE) and 3 % in eta (at that or a larger "
+              f"step): {best[0]} dt {best[1]:g}, {best[-1]:.1f} s per time unit")
     print(f"wrote {out / 'shardlow_dt.csv'} and {out / 'shardlow_dt.png'}")
 
 

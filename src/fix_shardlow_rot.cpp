@@ -101,6 +101,10 @@ void FixShardlowRot::init()
   noise = DPDRot::PairNoise(static_cast<uint32_t>(pair->noise_seed()),
                             DPDRot::STREAM_PAIR_UPDATE);
   ghost_pairs = comm->nprocs > 1;
+  // LAMMPS builds lists with ghost pairs only from standard bins
+  if (ghost_pairs && neighbor->style != Neighbor::BIN)
+    error->all(FLERR, "Fix shardlow/rot on several MPI ranks needs neighbor style bin "
+               "(a list with ghost pairs); multi and nsq work on one rank");
   // several ranks: each pair once, also between ghosts (half list, newton off, with
   // ghost neighbors); one rank: the ordinary half list, shared with the pair style
   if (ghost_pairs) neighbor->add_request(this, NeighConst::REQ_GHOST | NeighConst::REQ_NEWTON_OFF);
@@ -126,6 +130,7 @@ void FixShardlowRot::setup(int vflag)
 {
   v_init(vflag);
   check_setup();
+  built_at = -1;    // atoms, lists and coefficients may all have changed since the last run
 }
 
 /* a cell whose centre a rank owns reaches half a cell beyond its sub-domain, and the
@@ -229,6 +234,7 @@ void FixShardlowRot::build_sweep()
   };
 
   sweep.clear();
+  std::vector<size_t> order;    // of each pair: colour, then cell (then the two tags)
   const int ncells = ncell[0] * ncell[1] * ncell[2];
   for (int ii = 0; ii < ntotal; ii++) {
     const int i0 = list->ilist[ii];
@@ -284,6 +290,12 @@ void FixShardlowRot::build_sweep()
                    sp.tag_i, sp.tag_j);
       sp.kind = kind;
       sp.lam_ij = DPDRot::lambda_weight(atom->radius[sp.i], atom->radius[sp.j]);
+      sp.cutsq = force->pair->cutsq[type[i0]][type[j0]];
+      sp.coeffs = &c;
+      sp.inertia.inv_mi = inv_mass[sp.ci];
+      sp.inertia.inv_mj = inv_mass[sp.cj];
+      sp.inertia.inv_Ii = shear ? inv_inertia[sp.ci] : 0.0;
+      sp.inertia.inv_Ij = shear ? inv_inertia[sp.cj] : 0.0;
       image(sp.i, sp.ci, sp.img_i);
       image(sp.j, sp.cj, sp.img_j);
       int cq[3];
@@ -291,19 +303,19 @@ void FixShardlowRot::build_sweep()
         cq[d] = (ncolour[d] == 3 && q[d] == ncell[d] - 1) ? 2 : (ncolour[d] == 1 ? 0 : q[d] & 1);
       const int colour = cq[0] + ncolour[0] * (cq[1] + ncolour[1] * cq[2]);
       const int cell = (q[2] * ncell[1] + q[1]) * ncell[0] + q[0];
-      sp.order = static_cast<uint64_t>(colour) * ncells + cell;
+      order.push_back(static_cast<size_t>(colour) * ncells + cell);
       sweep.push_back(sp);
     }
   }
 
   // bucket by (colour, cell), then each cell's pairs by their tags
   std::vector<int> count(static_cast<size_t>(ncolour[0]) * ncolour[1] * ncolour[2] * ncells + 1, 0);
-  for (const auto &sp : sweep) count[sp.order + 1]++;
+  for (const size_t key : order) count[key + 1]++;
   for (size_t k = 1; k < count.size(); k++) count[k] += count[k - 1];
   std::vector<SweepPair> sorted(sweep.size());
   {
     std::vector<int> fill(count.begin(), count.end() - 1);
-    for (const auto &sp : sweep) sorted[fill[sp.order]++] = sp;
+    for (size_t k = 0; k < sweep.size(); k++) sorted[fill[order[k]]++] = sweep[k];
   }
   for (size_t b = 0; b + 1 < count.size(); b++)
     if (count[b + 1] - count[b] > 1)
@@ -359,10 +371,7 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
   double **const v = atom->v;
   double **const omega = atom->omega;
   const int *const mask = atom->mask;
-  const int *const type = atom->type;
   const int nlocal = atom->nlocal;
-  const int ntp1 = atom->ntypes + 1;
-  const double *const cutsq_flat = force->pair->cutsq[0];
   const double kT = pair->kT();
   const uint64_t step = static_cast<uint64_t>(update->ntimestep);
   const double inv_dt = 1.0 / dt;
@@ -385,7 +394,6 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
   };
 
   DPDRot::PairState ps;
-  DPDRot::PairInertia m;
   double J[3];
   for (int k = colour_begin[colour]; k < colour_begin[colour + 1]; k++) {
     const SweepPair &sp = sweep[k];
@@ -394,8 +402,7 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
     ps.del[1] = x[i][1] - x[j][1];
     ps.del[2] = x[i][2] - x[j][2];
     ps.rsq = ps.del[0] * ps.del[0] + ps.del[1] * ps.del[1] + ps.del[2] * ps.del[2];
-    const int itype = type[i], jtype = type[j];
-    if (ps.rsq >= cutsq_flat[itype * ntp1 + jtype] || ps.rsq < 1.0e-20) continue;
+    if (ps.rsq >= sp.cutsq || ps.rsq < 1.0e-20) continue;
 
     // ghost canonical copies carry the increments of this colour in dv, dw (owned ones
     // have zero there)
@@ -419,11 +426,8 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
     ps.lam_ji = 1.0 - sp.lam_ij;
     if (shear) noise.draw<DPDRot::NOISE_GAUSSIAN, true>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
     else noise.draw<DPDRot::NOISE_GAUSSIAN, false>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
-    m.inv_mi = inv_mass[ci];
-    m.inv_mj = inv_mass[cj];
-    m.inv_Ii = shear ? inv_inertia[ci] : 0.0;
-    m.inv_Ij = shear ? inv_inertia[cj] : 0.0;
-    DPDRot::exact_pair_impulse_kind(kind, pair->pair_coeffs(itype, jtype), kT, dt, ps, m, J);
+    const DPDRot::PairInertia &m = sp.inertia;
+    DPDRot::exact_pair_impulse_kind(kind, *sp.coeffs, kT, dt, ps, m, J);
 
     double dvel_i[3] = {J[0] * m.inv_mi, J[1] * m.inv_mi, J[2] * m.inv_mi};
     double dvel_j[3] = {-J[0] * m.inv_mj, -J[1] * m.inv_mj, -J[2] * m.inv_mj};

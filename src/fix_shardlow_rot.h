@@ -14,6 +14,7 @@ FixStyle(shardlow/rot,FixShardlowRot);
 
 #include "fix.h"
 
+#include "dpd_rot_kernel.h"
 #include "dpd_rot_noise.h"
 
 #include <cstdint>
@@ -43,15 +44,19 @@ class FixShardlowRot : public Fix {
   // one candidate pair of the sweep, as found in the neighbor list: the two copies
   // (local or ghost) whose positions form the pair, and the canonical copies (owned,
   // else the first ghost) whose velocities it reads and changes
+  // Everything a pair update needs besides the particles' state is stored with it: the
+  // sweep reads its list in order, the particles at random.
   struct SweepPair {
     int i, j;             // positional copies, tag(i) < tag(j)
     int ci, cj;           // canonical copies
     tagint tag_i, tag_j;
-    uint64_t order;       // sweep order: colour, then cell (then the two tags)
-    double lam_ij;        // lambda weight of i
     int kind;             // kernel kind of the type pair
     int8_t img_i[3], img_j[3];  // periodic image of each positional copy relative to
                                 // its canonical copy (Lees-Edwards velocity offset)
+    double lam_ij;        // lambda weight of i
+    double cutsq;         // squared cutoff of the type pair
+    const DPDRot::PairCoeffs *coeffs;
+    DPDRot::PairInertia inertia;  // inverse masses and moments (zero without shear)
   };
 
   double inertia;                 // I = inertia m R^2

@@ -143,6 +143,8 @@ CASES = [
     ("shardlow_inertia_zero", ROT_OK + "fix s all shardlow/rot inertia 0\n",
      "inertia factor must be > 0, got 0"),
     ("shardlow_inertia_missing", ROT_OK + "fix s all shardlow/rot inertia\n", "missing argument"),
+    ("shardlow_multi_neighbor_on_ranks", ROT_OK + "neighbor 0.3 multi\nfix s all shardlow/rot\n"
+     "fix 1 all nve/sphere\n", "needs neighbor style bin", 2),
     ("shardlow_box_too_small", box(L=2.5) + ROT + ROT_COEFF + "fix s all shardlow/rot\n"
      "fix 1 all nve/sphere\n", "at least 2 (cutoff + skin) = 2.6, found 2.5 along x"),
 ]
@@ -157,12 +159,13 @@ def restart_without_plugin_deck(build, tmp_path):
 
 @pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
 def test_bad_input_gives_clear_error(build, tmp_path, case):
-    name, body, expected = case
+    name, body, expected, *nprocs = case
     if body is None:
         deck = "units lj\n" + restart_without_plugin_deck(build, tmp_path)
     else:
         deck = f"plugin load {build.plugin}\nunits lj\n" + body
-    proc = run_deck(deck + "run 0\n", tmp_path / "run", check=False, timeout=60)
+    proc = run_deck(deck + "run 0\n", tmp_path / "run", check=False, timeout=60,
+                    nprocs=nprocs[0] if nprocs else 1)
     errors = [l for l in proc.stdout.splitlines() if l.startswith("ERROR")]
     # an error exit, not a signal (crash) and not success
     assert proc.returncode > 0, (proc.returncode, proc.stdout[-2000:])

@@ -55,7 +55,7 @@ def test_fig04_viscosity_quick(build, tmp_path):
     """Lees-Edwards viscosity of the calibrated suspension (L = 8, 100 time units per
     point): eta_r rises with phi, lies near Bicerano at phi = 0.3 with rotation, and the
     standard-DPD series (gammaS = 0) lies far below it (the paper's Fig. 4 claim)."""
-    out = run_example("fig04-viscosity", tmp_path)
+    out = run_example("fig04-viscosity", tmp_path, nprocs="1")
     assert (tmp_path / "fig04.png").stat().st_size > 10000
     rows = {}
     for line in (tmp_path / "fig04.csv").read_text().splitlines()[1:]:

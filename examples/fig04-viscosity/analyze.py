@@ -30,7 +30,6 @@ def read_cases(run):
         if not line.strip():
             continue
         series, phi, phi_actual, Pe, gdot, dt, L, nc, name = line.split()
-        series = "rot" if series == "sol" else series
         names, data = read_ave_time(run / name)
         col = {n: k for k, n in enumerate(names)}
         eta, eta_se = lees_edwards_viscosity(data[:, col["c_p[4]"]], float(gdot))
