@@ -101,6 +101,15 @@ template <int ENV> inline void envelope(double wd, double s, double &f, double &
   }
 }
 
+// f(r)^2 alone (the exact pair update needs no f): one sqrt fewer for s = 1/4.
+template <int ENV> inline double envelope_squared(double wd, double s)
+{
+  if (ENV == ENV_ONE) return wd * wd;
+  if (ENV == ENV_HALF) return wd;
+  if (ENV == ENV_QUARTER) return std::sqrt(wd);
+  return std::pow(wd, 2.0 * s);
+}
+
 // Conservative force magnitude F(r) along e_ij (positive = repulsive) and, if
 // wanted, the energy that vanishes at rc with dE/dr = -F.
 template <int CONS, bool ENERGY>
@@ -272,9 +281,7 @@ inline bool exact_pair_impulse(const PairCoeffs &c, double kT, double dt, const 
   const double r = std::sqrt(p.rsq);
   const double rinv = 1.0 / r;
   const double ex = p.del[0] * rinv, ey = p.del[1] * rinv, ez = p.del[2] * rinv;
-  double f, f2;
-  envelope<ENV>(1.0 - r * c.rcinv, c.s, f, f2);
-  (void) f;
+  const double f2 = envelope_squared<ENV>(1.0 - r * c.rcinv, c.s);
 
   const double mu_par = m.inv_mi + m.inv_mj;
   const double upar = p.dv[0] * ex + p.dv[1] * ey + p.dv[2] * ez;

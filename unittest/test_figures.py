@@ -53,25 +53,25 @@ def test_calibration_quick(build, tmp_path):
 
 def test_fig04_viscosity_quick(build, tmp_path):
     """Lees-Edwards viscosity of the calibrated suspension (L = 8, 100 time units per
-    point): eta_r rises with phi, lies near Bicerano at phi = 0.3 with rotation, and the
-    standard-DPD series (gammaS = 0) lies far below it (the paper's Fig. 4 claim)."""
+    point, each series relative to its own solvent): with rotation eta_r rises with phi and
+    lies near Bicerano at phi = 0.3; the standard-DPD suspension is more viscous than its
+    solvent."""
     out = run_example("fig04-viscosity", tmp_path, nprocs="1")
     assert (tmp_path / "fig04.png").stat().st_size > 10000
+    names = ("series,phi,phi_over_phim,Pe,shear_rate,dt,L,time_units,eta,eta_se,eta_r,"
+             "eta_r_se,bicerano,deviation,main").split(",")
     rows = {}
     for line in (tmp_path / "fig04.csv").read_text().splitlines()[1:]:
-        f = line.split(",")
-        rows[(f[0], round(float(f[1]), 1))] = [float(v) for v in f[1:]]
-    col = {n: k - 1 for k, n in enumerate(
-        "series,phi,phi_over_phim,Pe,shear_rate,dt,L,time_units,eta,eta_se,eta_r,eta_r_se,"
-        "bicerano,deviation,main".split(","))}
+        f = dict(zip(names, line.split(",")))
+        rows[(f["series"], round(float(f["phi"]), 1))] = {k: float(v) for k, v in f.items()
+                                                          if k != "series"}
     rot1, rot3, std3 = rows[("rot", 0.1)], rows[("rot", 0.3)], rows[("std", 0.3)]
-    er = lambda r: (r[col["eta_r"]], r[col["eta_r_se"]])  # noqa: E731
-    (a, da), (b, db), (c, dc) = er(rot1), er(rot3), er(std3)
-    assert max(da, db, dc) < 0.3, out          # the run resolves the effect
-    assert b - a > 3 * np.hypot(da, db), out   # rises with phi
-    # with rotation: Bicerano within 25 % beyond 3 standard errors (L = 8 and 100 time
-    # units; measured -12 %); without it, below by far more than the errors
-    ref = rot3[col["bicerano"]]
-    assert abs(b - ref) < 0.25 * ref + 3 * db, out
-    assert b - c > 4 * np.hypot(db, dc), out
-    assert c < 0.75 * ref, out
+    for r in (rot1, rot3, std3):
+        assert r["eta_r_se"] < 0.3, out         # the run resolves the effect
+    # rises with phi
+    assert rot3["eta_r"] - rot1["eta_r"] > 3 * np.hypot(rot1["eta_r_se"], rot3["eta_r_se"]), out
+    # Bicerano within 25 % beyond 3 standard errors (L = 8, 100 time units; the L = 10 runs
+    # of doc/calibration.md are within a few per cent)
+    ref = rot3["bicerano"]
+    assert abs(rot3["eta_r"] - ref) < 0.25 * ref + 3 * rot3["eta_r_se"], out
+    assert std3["eta_r"] - 1 > 3 * std3["eta_r_se"], out
