@@ -177,7 +177,9 @@ def main():
 
     fig, ax = plt.subplots(figsize=(5.5, 4))
     for integrator, marker in zip(chosen, "o^vs"):
-        sel = [r for r in rows if r[0] == integrator and r[2] == "ok"]
+        # thermal explosions that stayed finite are left out with the stopped runs
+        sel = [r for r in rows if r[0] == integrator and r[2] == "ok"
+               and max(abs(r[3 + 2 * k] - 1) for k in range(4)) < 0.5]
         err = [max(abs(r[3 + 2 * k] - 1) for k in range(4)) for r in sel]
         ax.loglog([r[-1] for r in sel], err, marker + "-", label=integrator)
         for r, e in zip(sel, err):
