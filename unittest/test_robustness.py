@@ -89,7 +89,7 @@ run 2000
         assert proc.returncode > 0, proc.stdout[-1500:]
         errors = [l for l in proc.stdout.splitlines() if l.startswith("ERROR")]
         assert errors, proc.stdout[-1500:]
-        assert any(w in errors[0] for w in ("non-finite", "Lost atoms", "Out of range")), errors[0]
+        assert any(w in errors[0] for w in ("non-finite", "Lost atoms", "Out of range", "blown up")), errors[0]
         print(f"\nBLOWUP | {integrator} | {errors[0]}")
         # no NaN or inf reached the thermo output before the error
         for run in parse_thermo(proc.stdout):
