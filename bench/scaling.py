@@ -21,7 +21,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from dpdrot import Build, run_deck  # noqa: E402
-from dpdrot.decks import MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, solvent_box  # noqa: E402
+from dpdrot.decks import (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, overlay_pairs,  # noqa: E402
+                          solvent_box)
 
 SOLVENT_PAIR = "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
 
@@ -32,13 +33,7 @@ pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
 pair_coeff 1 2 350.0 500 1800 0.25 1.33 exp 3.0
 pair_coeff 2 2 1500.0 0.045 0.045 0.25 2.05 exp 1.0
 """
-CALIBRATED_OVERLAY = """pair_style hybrid/overlay dpd/rot 1.0 1.0 34387 exp/colloid 1.0
-pair_coeff 1 1 dpd/rot 25.0 4.5 4.5 0.25 1.0
-pair_coeff 1 2 dpd/rot 0.0 500 1800 0.25 1.33
-pair_coeff 2 2 dpd/rot 0.0 0.045 0.045 0.25 2.05
-pair_coeff 1 2 exp/colloid 350.0 3.0 1.33
-pair_coeff 2 2 exp/colloid 1500.0 1.0 2.05
-"""
+CALIBRATED_OVERLAY = overlay_pairs(CALIBRATED_FUSED)
 # standard DPD (s = 1, no rotation) for the size series: how LAMMPS's own pair style scales
 STOCK_PAIR = "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5\n"
 

@@ -50,6 +50,16 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+/* velocity of the periodic image n (box vectors) relative to its original under fix
+   deform remap v, as LAMMPS's own ghost communication adds it: u += sign h_rate n */
+static inline void add_image_velocity(const double *h_rate, const int n0, const int n1,
+                                      const int n2, const double sign, double *u)
+{
+  u[0] += sign * (n0 * h_rate[0] + n1 * h_rate[5] + n2 * h_rate[4]);
+  u[1] += sign * (n1 * h_rate[1] + n2 * h_rate[3]);
+  u[2] += sign * (n2 * h_rate[2]);
+}
+
 FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), inertia(0.4), pair(nullptr), list(nullptr), built_at(-1),
     ghost_pairs(false), ncell{1, 1, 1}, ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
@@ -378,11 +388,6 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
   // Lees-Edwards: a periodic image moves with the box (fix deform remap v)
   const double *const h_rate = domain->h_rate;
   const int deform_bit = domain->deform_groupbit;
-  auto add_image_velocity = [&](const int8_t *n, double sign, double *u) {
-    u[0] += sign * (n[0] * h_rate[0] + n[1] * h_rate[5] + n[2] * h_rate[4]);
-    u[1] += sign * (n[1] * h_rate[1] + n[2] * h_rate[3]);
-    u[2] += sign * (n[2] * h_rate[2]);
-  };
   // an owned copy changes in place; a ghost canonical copy collects its increment
   auto kick = [&](int c, const double *dvel, const double *dspin) {
     double *vc = (!GHOSTS || c < nlocal) ? v[c] : &dv[3 * c];
@@ -417,8 +422,9 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
       }
     }
     if (VREMAP) {
-      if (mask[ci] & deform_bit) add_image_velocity(sp.img_i, 1.0, ps.dv);
-      if (mask[cj] & deform_bit) add_image_velocity(sp.img_j, -1.0, ps.dv);
+      const int8_t *a = sp.img_i, *b = sp.img_j;
+      if (mask[ci] & deform_bit) add_image_velocity(h_rate, a[0], a[1], a[2], 1.0, ps.dv);
+      if (mask[cj] & deform_bit) add_image_velocity(h_rate, b[0], b[1], b[2], -1.0, ps.dv);
     }
     const int kind = sp.kind;
     const bool shear = DPDRot::kind_has_shear(kind);
@@ -461,21 +467,18 @@ int FixShardlowRot::pack_forward_comm(int n, int *list_, double *buf, int pbc_fl
   const double *const *const v = atom->v;
   const double *const *const omega = atom->omega;
   const int *const mask = atom->mask;
-  double dvx = 0.0, dvy = 0.0, dvz = 0.0;
-  // ghost images across a Lees-Edwards boundary move with the box (fix deform remap v)
-  if (pbc_flag && domain->deform_vremap) {
-    const double *h_rate = domain->h_rate;
-    dvx = pbc[0] * h_rate[0] + pbc[5] * h_rate[5] + pbc[4] * h_rate[4];
-    dvy = pbc[1] * h_rate[1] + pbc[3] * h_rate[3];
-    dvz = pbc[2] * h_rate[2];
-  }
+  // ghost images across a Lees-Edwards boundary move with the box (fix deform remap v);
+  // pbc[3..5] repeat pbc[1..2] for a tilted box, and an orthogonal box has no tilt rate
+  double du[3] = {0.0, 0.0, 0.0};
+  if (pbc_flag && domain->deform_vremap)
+    add_image_velocity(domain->h_rate, pbc[0], pbc[1], pbc[2], 1.0, du);
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list_[k];
     const bool shift = pbc_flag && domain->deform_vremap && (mask[j] & domain->deform_groupbit);
-    buf[m++] = v[j][0] + (shift ? dvx : 0.0);
-    buf[m++] = v[j][1] + (shift ? dvy : 0.0);
-    buf[m++] = v[j][2] + (shift ? dvz : 0.0);
+    buf[m++] = v[j][0] + (shift ? du[0] : 0.0);
+    buf[m++] = v[j][1] + (shift ? du[1] : 0.0);
+    buf[m++] = v[j][2] + (shift ? du[2] : 0.0);
     buf[m++] = omega[j][0];
     buf[m++] = omega[j][1];
     buf[m++] = omega[j][2];

@@ -52,14 +52,24 @@ pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
 """
 
 
+def overlay_pairs(fused):
+    """The same interactions as a fused dpd/rot set (`pair_coeff i j a gC gS s rc exp b`),
+    with the exponential repulsion moved to exp/colloid under hybrid/overlay."""
+    head, *coeffs = [line.split() for line in fused.strip().splitlines()]
+    lines = [f"pair_style hybrid/overlay {' '.join(head[1:])} exp/colloid 1.0"]
+    for c in coeffs:
+        if "exp" in c:
+            k = c.index("exp")
+            i, j, a, rest, b = c[1], c[2], c[3], c[4:k], c[k + 1]
+            lines.append(f"pair_coeff {i} {j} dpd/rot 0.0 {' '.join(rest)}")
+            lines.append(f"pair_coeff {i} {j} exp/colloid {a} {b} {rest[-1]}")
+        else:
+            lines.append(f"pair_coeff {c[1]} {c[2]} dpd/rot {' '.join(c[3:])}")
+    return "\n".join(lines) + "\n"
+
+
 # the same interactions with the exponential repulsion from exp/colloid instead
-MIXTURE_PAIRS_OVERLAY = """pair_style hybrid/overlay dpd/rot 1.0 1.0 34387 exp/colloid 1.0
-pair_coeff 1 1 dpd/rot 25.0 4.5 4.5 0.25 1.0
-pair_coeff 1 2 dpd/rot 0.0 500 1800 0.25 1.6
-pair_coeff 2 2 dpd/rot 0.0 0.045 0.045 0.25 2.4
-pair_coeff 1 2 exp/colloid 30.0 3.0 1.6
-pair_coeff 2 2 exp/colloid 100.0 5.0 2.4
-"""
+MIXTURE_PAIRS_OVERLAY = overlay_pairs(MIXTURE_PAIRS)
 
 
 # radii and masses of solvent (type 1) and colloids (type 2)
