@@ -5,7 +5,7 @@ viscosity, and the wall time per unit of simulated time.
 
   /usr/bin/python3 bench/shardlow_dt.py [--setup calibrated|planning] [--phi 0.3] [--L 10]
       [--time 4] [--integrators nve/sphere,mvv/rot,mvv/rot-0.65,shardlow/rot] [--np 1]
-      [--no-viscosity] [--out DIR]
+      [--no-viscosity] [--cost-only] [--out DIR]
 
 Setups: `calibrated` is the suspension of potentials/suspension.lmp built by
 examples/common/suspension.lmp at --phi; `planning` is the mixture the shardlow/rot issue was
@@ -13,7 +13,7 @@ planned on (10 colloids in a 10^3 box, R = 0.98, m = 10, cs repulsion a = 30, b 
 1.6; the paper's frictions). For each integrator and dt: the four temperatures (block
 averages) or the error that stopped the run, and the wall time per time unit. The cost per
 step of shardlow/rot against mvv/rot is measured at the same dt (same neighbor-list
-rebuilds), alternating them (A B A B), median of 3 LAMMPS loop times. The viscosity is that
+rebuilds), alternating them in blocks within one process (A B A B), median ratio. The viscosity is that
 of the pure solvent from reverse Poiseuille flow (L = 8, 60 time units) against mvv/rot at
 dt = 0.0005. Writes shardlow_dt.csv and shardlow_dt.png."""
 
@@ -91,6 +91,31 @@ def loop_time(stdout):
     return float(re.findall(r"Loop time of ([0-9.eE+-]+) on", stdout)[-1])
 
 
+COST_BLOCKS, COST_STEPS = 12, 300
+
+
+def cost_ratio(data, setup, nprocs, out):
+    """Cost per step of shardlow/rot over mvv/rot at the same dt: the two alternate in
+    blocks within one LAMMPS process (the pair style follows the fixes at each run's
+    init), so both see the same machine and state; each block pair gives a ratio of
+    loop times, and the median of the ratios is returned with all of them."""
+    block = f"""unfix 1
+fix 1 all mvv/rot
+run {COST_STEPS}
+unfix 1
+fix 0 all shardlow/rot
+fix 1 all mvv/rot
+run {COST_STEPS}
+unfix 0
+"""
+    text = deck(data, setup, "mvv/rot", 0.0002, COST_STEPS, 0, COST_STEPS)
+    proc = run_deck(text + block * COST_BLOCKS, out, nprocs=nprocs)
+    loops = [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+) on", proc.stdout)]
+    loops = loops[2:]    # after the warm-up runs of the deck
+    ratios = np.array(loops[1::2]) / np.array(loops[0::2])
+    return float(np.median(ratios)), ratios
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--setup", choices=("calibrated", "planning"), default="calibrated")
@@ -100,6 +125,7 @@ def main():
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--integrators", default=",".join(INTEGRATORS))
     ap.add_argument("--no-viscosity", action="store_true")
+    ap.add_argument("--cost-only", action="store_true", help="only the cost ratio per step")
     ap.add_argument("--out", default=str(REPO / "build/bench/shardlow_dt"))
     args = ap.parse_args()
     build = Build.find()
@@ -109,18 +135,13 @@ def main():
     print(f"setup {args.setup} (L = {args.L:g}" + (f", phi = {args.phi:g}" if args.setup ==
           "calibrated" else ", 10 colloids") + f"), {args.np} rank(s)", flush=True)
 
-    # cost per step at the same dt, alternated
-    steps, ratios = 1000, []
-    for rep in range(3):
-        t = {}
-        for integrator in ("mvv/rot", "shardlow/rot"):
-            proc = run_deck(deck(data, args.setup, integrator, 0.0002, steps, 0, steps),
-                            out / "cost", nprocs=args.np)
-            t[integrator] = loop_time(proc.stdout)
-        ratios.append(t["shardlow/rot"] / t["mvv/rot"])
-    ratio = float(np.median(ratios))
-    print(f"cost per step, shardlow/rot over mvv/rot (dt 0.0002 for both, {steps} steps, median "
-          f"of 3 alternated): {ratio:.2f} ({', '.join(f'{r:.2f}' for r in ratios)})", flush=True)
+    ratio, ratios = cost_ratio(data, args.setup, args.np, out / "cost")
+    print(f"cost per step, shardlow/rot over mvv/rot (dt 0.0002 for both, {COST_BLOCKS} "
+          f"alternated blocks of {COST_STEPS} steps in one process, median): {ratio:.3f} "
+          f"(quartiles {np.percentile(ratios, 25):.3f}, {np.percentile(ratios, 75):.3f})",
+          flush=True)
+    if args.cost_only:
+        return
 
     rows = []
     for integrator in chosen:

@@ -255,12 +255,19 @@ struct PairInertia {
   double inv_Ii, inv_Ij;
 };
 
-// e^(-x) - 1 for x >= 0: exp() where the cancellation costs little (x > 1e-4: relative
-// error < 1e-12), the Taylor series below (error < 1e-18); cheaper than expm1
+// e^(-x) - 1 for x >= 0: its Taylor polynomial of degree 7 up to x = 1/16 (relative
+// error < 1e-13; most pair modes at usual time steps), exp() above, where the
+// cancellation costs less than 1e-12
 inline double exp_decay_minus_one(double x)
 {
-  if (x > 1.0e-4) return std::exp(-x) - 1.0;
-  return -x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0))));
+  if (x > 0.0625) return std::exp(-x) - 1.0;
+  constexpr double c2 = 1.0 / 2, c3 = 1.0 / 6, c4 = 1.0 / 24, c5 = 1.0 / 120, c6 = 1.0 / 720,
+                   c7 = 1.0 / 5040;
+  // Estrin's scheme: short dependency chains
+  const double x2 = x * x;
+  const double lo = (1.0 - c2 * x) + x2 * (c3 - c4 * x);
+  const double hi = (c5 - c6 * x) + x2 * c7;
+  return -x * (lo + x2 * x2 * hi);
 }
 
 // Exact update of one pair's friction and noise over a step dt (Shardlow splitting,
@@ -271,72 +278,114 @@ inline double exp_decay_minus_one(double x)
 // r^2 (lam_ij^2/I_i + lam_ji^2/I_j)), each an Ornstein-Uhlenbeck process with rate
 // k = gamma f^2 mu and stationary variance kT mu. Its exact solution over dt,
 //   u' = e^(-k dt) u + sqrt(kT mu (1 - e^(-2 k dt))) xi,
-// gives J = (u'_par - u_par)/mu_par e + (u'_perp - u_perp)/mu_perp. Uses del, rsq, dv,
-// wi, wj, lam_ij, lam_ji, xi_par, xi of p (noise_scale is not used). Returns false if
-// the pair carries no friction.
+// gives J = (u'_par - u_par)/mu_par e + (u'_perp - u_perp)/mu_perp.
+//
+// The update splits into a part that depends on positions and noise only
+// (pair_update_coefficients: the direction, (e^(-k dt) - 1)/mu of each mode and the
+// noise impulse) and a short part that reads the velocities (apply_pair_update). The
+// sweep of fix shardlow/rot is sequential through the velocities, so it computes the
+// first part for all its pairs beforehand, where the pairs do not wait for each other.
+struct PairUpdate {
+  double e[3];          // unit vector along r_ij
+  double decay_par;     // (e^(-k_par dt) - 1) / mu_par
+  double decay_perp;    // (e^(-k_perp dt) - 1) / mu_perp (0 without shear)
+  double noise[3];      // the random impulse of both modes
+};
+
+// Uses del, rsq, lam_ij, lam_ji, xi_par, xi of p (not the velocities, not noise_scale).
 template <int ENV, bool SHEAR>
-inline bool exact_pair_impulse(const PairCoeffs &c, double kT, double dt, const PairState &p,
-                               const PairInertia &m, double J[3])
+inline void pair_update_coefficients(const PairCoeffs &c, double kT, double dt,
+                                     const PairState &p, const PairInertia &m, PairUpdate &out)
 {
   const double r = std::sqrt(p.rsq);
   const double rinv = 1.0 / r;
   const double ex = p.del[0] * rinv, ey = p.del[1] * rinv, ez = p.del[2] * rinv;
+  out.e[0] = ex;
+  out.e[1] = ey;
+  out.e[2] = ez;
   const double f2 = envelope_squared<ENV>(1.0 - r * c.rcinv, c.s);
 
   const double mu_par = m.inv_mi + m.inv_mj;
-  const double upar = p.dv[0] * ex + p.dv[1] * ey + p.dv[2] * ez;
-  const double kpar_dt = c.gammaC * f2 * mu_par * dt;
+  const double inv_mu_par = 1.0 / mu_par;
   // d = e^(-k dt) - 1 keeps u' - u accurate when k dt is small, and
   // 1 - e^(-2 k dt) = -d (2 + d), so one transcendental per mode
-  const double dk_par = exp_decay_minus_one(kpar_dt);
-  const double dpar = dk_par * upar + std::sqrt(-kT * mu_par * dk_par * (2.0 + dk_par)) * p.xi_par;
-  const double jpar = dpar / mu_par;
-  J[0] = jpar * ex;
-  J[1] = jpar * ey;
-  J[2] = jpar * ez;
-
+  const double d_par = exp_decay_minus_one(c.gammaC * f2 * mu_par * dt);
+  out.decay_par = d_par * inv_mu_par;
+  const double jnoise_par = std::sqrt(-kT * inv_mu_par * d_par * (2.0 + d_par)) * p.xi_par;
+  out.noise[0] = jnoise_par * ex;
+  out.noise[1] = jnoise_par * ey;
+  out.noise[2] = jnoise_par * ez;
+  out.decay_perp = 0.0;
   if (SHEAR) {
-    const double wx = p.lam_ij * p.wi[0] + p.lam_ji * p.wj[0];
-    const double wy = p.lam_ij * p.wi[1] + p.lam_ji * p.wj[1];
-    const double wz = p.lam_ij * p.wi[2] + p.lam_ji * p.wj[2];
-    const double ux = p.dv[0] - upar * ex + (p.del[1] * wz - p.del[2] * wy);
-    const double uy = p.dv[1] - upar * ey + (p.del[2] * wx - p.del[0] * wz);
-    const double uz = p.dv[2] - upar * ez + (p.del[0] * wy - p.del[1] * wx);
     const double mu_perp = mu_par +
         p.rsq * (p.lam_ij * p.lam_ij * m.inv_Ii + p.lam_ji * p.lam_ji * m.inv_Ij);
-    const double kperp_dt = c.gammaS * f2 * mu_perp * dt;
-    const double decay = exp_decay_minus_one(kperp_dt);
-    const double amp = std::sqrt(-kT * mu_perp * decay * (2.0 + decay));
+    const double inv_mu_perp = 1.0 / mu_perp;
+    const double d_perp = exp_decay_minus_one(c.gammaS * f2 * mu_perp * dt);
+    out.decay_perp = d_perp * inv_mu_perp;
+    const double amp = std::sqrt(-kT * inv_mu_perp * d_perp * (2.0 + d_perp));
     const double xin = p.xi[0] * ex + p.xi[1] * ey + p.xi[2] * ez;
-    const double inv_mu = 1.0 / mu_perp;
-    J[0] += (decay * ux + amp * (p.xi[0] - xin * ex)) * inv_mu;
-    J[1] += (decay * uy + amp * (p.xi[1] - xin * ey)) * inv_mu;
-    J[2] += (decay * uz + amp * (p.xi[2] - xin * ez)) * inv_mu;
+    out.noise[0] += amp * (p.xi[0] - xin * ex);
+    out.noise[1] += amp * (p.xi[1] - xin * ey);
+    out.noise[2] += amp * (p.xi[2] - xin * ez);
   }
-  return c.gammaC > 0.0 || (SHEAR && c.gammaS > 0.0);
 }
 
-// The exact update dispatched on a kernel kind (its envelope and shear flag).
-inline bool exact_pair_impulse_kind(int kind, const PairCoeffs &c, double kT, double dt,
-                                    const PairState &p, const PairInertia &m, double J[3])
+// The impulse J on i from the velocities: dv = v_i - v_j, spins wi, wj.
+template <bool SHEAR>
+inline void apply_pair_update(const PairUpdate &pu, const double del[3], const double dv[3],
+                              const double wi[3], const double wj[3], double lam_ij,
+                              double lam_ji, double J[3])
 {
-  const int env = (kind / 2) % ENV_COUNT;
+  const double upar = dv[0] * pu.e[0] + dv[1] * pu.e[1] + dv[2] * pu.e[2];
+  const double jpar = pu.decay_par * upar;
+  J[0] = jpar * pu.e[0] + pu.noise[0];
+  J[1] = jpar * pu.e[1] + pu.noise[1];
+  J[2] = jpar * pu.e[2] + pu.noise[2];
+  if (SHEAR) {
+    const double wx = lam_ij * wi[0] + lam_ji * wj[0];
+    const double wy = lam_ij * wi[1] + lam_ji * wj[1];
+    const double wz = lam_ij * wi[2] + lam_ji * wj[2];
+    const double ux = dv[0] - upar * pu.e[0] + (del[1] * wz - del[2] * wy);
+    const double uy = dv[1] - upar * pu.e[1] + (del[2] * wx - del[0] * wz);
+    const double uz = dv[2] - upar * pu.e[2] + (del[0] * wy - del[1] * wx);
+    J[0] += pu.decay_perp * ux;
+    J[1] += pu.decay_perp * uy;
+    J[2] += pu.decay_perp * uz;
+  }
+}
+
+// The first part dispatched on a kernel kind (its envelope and shear flag).
+inline void pair_update_coefficients_kind(int kind, const PairCoeffs &c, double kT, double dt,
+                                          const PairState &p, const PairInertia &m,
+                                          PairUpdate &out)
+{
   const bool shear = kind_has_shear(kind);
-  J[0] = J[1] = J[2] = 0.0;
-#define DPDROT_EXACT(ENV)                                                           \
-  case ENV:                                                                         \
-    return shear ? exact_pair_impulse<ENV, true>(c, kT, dt, p, m, J)                \
-                 : exact_pair_impulse<ENV, false>(c, kT, dt, p, m, J);
-  switch (env) {
-    DPDROT_EXACT(ENV_ONE)
-    DPDROT_EXACT(ENV_HALF)
-    DPDROT_EXACT(ENV_QUARTER)
-    DPDROT_EXACT(ENV_GENERAL)
+#define DPDROT_COEFFS(ENV)                                                            \
+  case ENV:                                                                           \
+    if (shear) pair_update_coefficients<ENV, true>(c, kT, dt, p, m, out);             \
+    else pair_update_coefficients<ENV, false>(c, kT, dt, p, m, out);                  \
+    break;
+  switch ((kind / 2) % ENV_COUNT) {
+    DPDROT_COEFFS(ENV_ONE)
+    DPDROT_COEFFS(ENV_HALF)
+    DPDROT_COEFFS(ENV_QUARTER)
+    DPDROT_COEFFS(ENV_GENERAL)
     default:
       break;
   }
-#undef DPDROT_EXACT
-  return false;
+#undef DPDROT_COEFFS
+}
+
+// The whole update of one pair. Returns false if the pair carries no friction.
+inline bool exact_pair_impulse_kind(int kind, const PairCoeffs &c, double kT, double dt,
+                                    const PairState &p, const PairInertia &m, double J[3])
+{
+  PairUpdate pu;
+  pair_update_coefficients_kind(kind, c, kT, dt, p, m, pu);
+  const bool shear = kind_has_shear(kind);
+  if (shear) apply_pair_update<true>(pu, p.del, p.dv, p.wi, p.wj, p.lam_ij, p.lam_ji, J);
+  else apply_pair_update<false>(pu, p.del, p.dv, p.wi, p.wj, p.lam_ij, p.lam_ji, J);
+  return c.gammaC > 0.0 || (shear && c.gammaS > 0.0);
 }
 
 }    // namespace DPDRot

@@ -4,7 +4,7 @@
    Shardlow splitting for pair style dpd/rot: the pair style computes only the
    conservative forces (integrated by fix nve/sphere or mvv/rot), while this fix
    sweeps the pairs at the start of every step and integrates each pair's friction
-   and noise exactly (DPDRot::exact_pair_impulse), conserving linear and angular
+   and noise exactly (DPDRot::pair_update_coefficients, apply_pair_update), conserving linear and angular
    momentum to round-off.
 
    Parallel sweep, independent of the decomposition: space is cut into a global grid
@@ -327,13 +327,26 @@ void FixShardlowRot::build_sweep()
     std::vector<int> fill(count.begin(), count.end() - 1);
     for (size_t k = 0; k < sweep.size(); k++) sorted[fill[order[k]]++] = sweep[k];
   }
-  for (size_t b = 0; b + 1 < count.size(); b++)
-    if (count[b + 1] - count[b] > 1)
-      std::sort(sorted.begin() + count[b], sorted.begin() + count[b + 1],
-                [](const SweepPair &a, const SweepPair &c) {
-                  return std::tie(a.tag_i, a.tag_j) < std::tie(c.tag_i, c.tag_j);
-                });
+  // each cell's pairs by their tags, then dealt out with a stride: consecutive pairs
+  // of the tag order mostly share their first particle, and a pair update that waits
+  // for the previous one's velocities leaves the core idle
+  std::vector<SweepPair> cell_pairs;
+  for (size_t b = 0; b + 1 < count.size(); b++) {
+    const int n = count[b + 1] - count[b];
+    if (n < 2) continue;
+    const auto first = sorted.begin() + count[b];
+    std::sort(first, first + n, [](const SweepPair &a, const SweepPair &c) {
+      return std::tie(a.tag_i, a.tag_j) < std::tie(c.tag_i, c.tag_j);
+    });
+    if (n <= SWEEP_STRIDE) continue;
+    cell_pairs.assign(first, first + n);
+    int k = 0;
+    for (int start = 0; start < SWEEP_STRIDE; start++)
+      for (int m = start; m < n; m += SWEEP_STRIDE) first[k++] = cell_pairs[m];
+  }
   sweep.swap(sorted);
+  reach.resize(sweep.size());
+  for (size_t k = 0; k < sweep.size(); k++) reach[k] = {sweep[k].i, sweep[k].j, sweep[k].cutsq};
   ncolours = ncolour[0] * ncolour[1] * ncolour[2];
   colour_begin.assign(ncolours + 1, 0);
   for (int c = 0; c <= ncolours; c++) colour_begin[c] = count[static_cast<size_t>(c) * ncells];
@@ -353,6 +366,7 @@ void FixShardlowRot::initial_integrate(int vflag)
     dw.assign(3 * atom->nmax, 0.0);
   }
   const double dt = update->dt;
+  prepare_active(dt);
   // a scene pays only for what it uses: one rank has no ghost canonical copies, a
   // box at rest no image velocities, most steps no virial
   using Sweep = void (FixShardlowRot::*)(int, double);
@@ -374,16 +388,53 @@ void FixShardlowRot::initial_integrate(int vflag)
   }
 }
 
+/* positions stay fixed during the sweep: the pairs in range, their geometry and their
+   noise are found once per step, where no pair waits for another's velocities */
+void FixShardlowRot::prepare_active(double dt)
+{
+  const double *const *const x = atom->x;
+  active.resize(sweep.size());
+  active_begin.assign(ncolours + 1, 0);
+  int n = 0;
+  for (int colour = 0; colour < ncolours; colour++) {
+    for (int k = colour_begin[colour]; k < colour_begin[colour + 1]; k++) {
+      const SweepReach &p = reach[k];
+      ActivePair &ap = active[n];
+      ap.k = k;
+      ap.del[0] = x[p.i][0] - x[p.j][0];
+      ap.del[1] = x[p.i][1] - x[p.j][1];
+      ap.del[2] = x[p.i][2] - x[p.j][2];
+      const double rsq = ap.del[0] * ap.del[0] + ap.del[1] * ap.del[1] + ap.del[2] * ap.del[2];
+      n += (rsq < p.cutsq) & (rsq >= 1.0e-20);
+    }
+    active_begin[colour + 1] = n;
+  }
+
+  const double kT = pair->kT();
+  const uint64_t step = static_cast<uint64_t>(update->ntimestep);
+  DPDRot::PairState ps;
+  for (int a = 0; a < n; a++) {
+    ActivePair &ap = active[a];
+    const SweepPair &sp = sweep[ap.k];
+    for (int d = 0; d < 3; d++) ps.del[d] = ap.del[d];
+    ps.rsq = ps.del[0] * ps.del[0] + ps.del[1] * ps.del[1] + ps.del[2] * ps.del[2];
+    ps.lam_ij = sp.lam_ij;
+    ps.lam_ji = 1.0 - sp.lam_ij;
+    if (DPDRot::kind_has_shear(sp.kind))
+      noise.draw<DPDRot::NOISE_GAUSSIAN, true>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
+    else
+      noise.draw<DPDRot::NOISE_GAUSSIAN, false>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
+    DPDRot::pair_update_coefficients_kind(sp.kind, *sp.coeffs, kT, dt, ps, sp.inertia, ap.update);
+  }
+}
+
 template <bool GHOSTS, bool VREMAP, bool VIRIAL>
 void FixShardlowRot::sweep_colour(int colour, double dt)
 {
-  const double *const *const x = atom->x;
   double **const v = atom->v;
   double **const omega = atom->omega;
   const int *const mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const double kT = pair->kT();
-  const uint64_t step = static_cast<uint64_t>(update->ntimestep);
   const double inv_dt = 1.0 / dt;
   // Lees-Edwards: a periodic image moves with the box (fix deform remap v)
   const double *const h_rate = domain->h_rate;
@@ -398,51 +449,43 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
     }
   };
 
-  DPDRot::PairState ps;
-  double J[3];
-  for (int k = colour_begin[colour]; k < colour_begin[colour + 1]; k++) {
-    const SweepPair &sp = sweep[k];
-    const int i = sp.i, j = sp.j, ci = sp.ci, cj = sp.cj;
-    ps.del[0] = x[i][0] - x[j][0];
-    ps.del[1] = x[i][1] - x[j][1];
-    ps.del[2] = x[i][2] - x[j][2];
-    ps.rsq = ps.del[0] * ps.del[0] + ps.del[1] * ps.del[1] + ps.del[2] * ps.del[2];
-    if (ps.rsq >= sp.cutsq || ps.rsq < 1.0e-20) continue;
+  double dvij[3], wi[3], wj[3], J[3];
+  for (int a = active_begin[colour]; a < active_begin[colour + 1]; a++) {
+    const ActivePair &ap = active[a];
+    const SweepPair &sp = sweep[ap.k];
+    const int ci = sp.ci, cj = sp.cj;
+    const double *const del = ap.del;
 
     // ghost canonical copies carry the increments of this colour in dv, dw (owned ones
     // have zero there)
     for (int d = 0; d < 3; d++) {
-      ps.dv[d] = v[ci][d] - v[cj][d];
-      ps.wi[d] = omega[ci][d];
-      ps.wj[d] = omega[cj][d];
+      dvij[d] = v[ci][d] - v[cj][d];
+      wi[d] = omega[ci][d];
+      wj[d] = omega[cj][d];
       if (GHOSTS) {
-        ps.dv[d] += dv[3 * ci + d] - dv[3 * cj + d];
-        ps.wi[d] += dw[3 * ci + d];
-        ps.wj[d] += dw[3 * cj + d];
+        dvij[d] += dv[3 * ci + d] - dv[3 * cj + d];
+        wi[d] += dw[3 * ci + d];
+        wj[d] += dw[3 * cj + d];
       }
     }
     if (VREMAP) {
       const int8_t *a = sp.img_i, *b = sp.img_j;
-      if (mask[ci] & deform_bit) add_image_velocity(h_rate, a[0], a[1], a[2], 1.0, ps.dv);
-      if (mask[cj] & deform_bit) add_image_velocity(h_rate, b[0], b[1], b[2], -1.0, ps.dv);
+      if (mask[ci] & deform_bit) add_image_velocity(h_rate, a[0], a[1], a[2], 1.0, dvij);
+      if (mask[cj] & deform_bit) add_image_velocity(h_rate, b[0], b[1], b[2], -1.0, dvij);
     }
-    const int kind = sp.kind;
-    const bool shear = DPDRot::kind_has_shear(kind);
-    ps.lam_ij = sp.lam_ij;
-    ps.lam_ji = 1.0 - sp.lam_ij;
-    if (shear) noise.draw<DPDRot::NOISE_GAUSSIAN, true>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
-    else noise.draw<DPDRot::NOISE_GAUSSIAN, false>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
+    const bool shear = DPDRot::kind_has_shear(sp.kind);
+    const double lam_ij = sp.lam_ij, lam_ji = 1.0 - sp.lam_ij;
+    if (shear) DPDRot::apply_pair_update<true>(ap.update, del, dvij, wi, wj, lam_ij, lam_ji, J);
+    else DPDRot::apply_pair_update<false>(ap.update, del, dvij, wi, wj, lam_ij, lam_ji, J);
     const DPDRot::PairInertia &m = sp.inertia;
-    DPDRot::exact_pair_impulse_kind(kind, *sp.coeffs, kT, dt, ps, m, J);
 
     double dvel_i[3] = {J[0] * m.inv_mi, J[1] * m.inv_mi, J[2] * m.inv_mi};
     double dvel_j[3] = {-J[0] * m.inv_mj, -J[1] * m.inv_mj, -J[2] * m.inv_mj};
     double dspin_i[3] = {0.0, 0.0, 0.0}, dspin_j[3] = {0.0, 0.0, 0.0};
     if (shear) {
-      const double mom[3] = {ps.del[1] * J[2] - ps.del[2] * J[1],
-                             ps.del[2] * J[0] - ps.del[0] * J[2],
-                             ps.del[0] * J[1] - ps.del[1] * J[0]};
-      const double si = ps.lam_ij * m.inv_Ii, sj = ps.lam_ji * m.inv_Ij;
+      const double mom[3] = {del[1] * J[2] - del[2] * J[1], del[2] * J[0] - del[0] * J[2],
+                             del[0] * J[1] - del[1] * J[0]};
+      const double si = lam_ij * m.inv_Ii, sj = lam_ji * m.inv_Ij;
       for (int d = 0; d < 3; d++) {
         dspin_i[d] = -si * mom[d];
         dspin_j[d] = -sj * mom[d];
@@ -452,12 +495,12 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
     kick(cj, dvel_j, dspin_j);
     if (VIRIAL) {
       // the impulse over the step acts as the mean force J/dt along r_ij
-      virial[0] += ps.del[0] * J[0] * inv_dt;
-      virial[1] += ps.del[1] * J[1] * inv_dt;
-      virial[2] += ps.del[2] * J[2] * inv_dt;
-      virial[3] += ps.del[0] * J[1] * inv_dt;
-      virial[4] += ps.del[0] * J[2] * inv_dt;
-      virial[5] += ps.del[1] * J[2] * inv_dt;
+      virial[0] += del[0] * J[0] * inv_dt;
+      virial[1] += del[1] * J[1] * inv_dt;
+      virial[2] += del[2] * J[2] * inv_dt;
+      virial[3] += del[0] * J[1] * inv_dt;
+      virial[4] += del[0] * J[2] * inv_dt;
+      virial[5] += del[1] * J[2] * inv_dt;
     }
   }
 }

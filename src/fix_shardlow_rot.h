@@ -59,12 +59,32 @@ class FixShardlowRot : public Fix {
     DPDRot::PairInertia inertia;  // inverse masses and moments (zero without shear)
   };
 
+  // the part of a swept pair that every step reads to find whether it is in range
+  struct SweepReach {
+    int i, j;
+    double cutsq;
+  };
+
+  static constexpr int SWEEP_STRIDE = 16;    // interleaving of a cell's pairs
+
   double inertia;                 // I = inertia m R^2
   PairDPDRot *pair;
   class NeighList *list;
   bigint built_at;                // neighbor build the sweep list belongs to
   std::vector<SweepPair> sweep;
   std::vector<int> colour_begin;  // sweep[colour_begin[c] .. colour_begin[c+1])
+  std::vector<SweepReach> reach;  // parallel to sweep
+  // a pair within its cutoff this step, with what its update needs besides the
+  // velocities (positions and noise stay fixed during the sweep)
+  struct ActivePair {
+    int k;    // index in sweep
+    double del[3];
+    DPDRot::PairUpdate update;
+  };
+  // this step's pairs in range, by colour: active[active_begin[c] .. active_begin[c+1]);
+  // found in a branch-free pass, so that no loop mispredicts on the skin shell
+  std::vector<ActivePair> active;
+  std::vector<int> active_begin;
   std::vector<double> dv, dw;     // increments of ghost canonical copies (reverse comm)
   std::vector<double> inv_mass, inv_inertia;  // per atom, at the last build
   bool ghost_pairs;               // several ranks: pairs between ghosts, comm per colour
@@ -77,6 +97,7 @@ class FixShardlowRot : public Fix {
   double required_ghost_cutoff() const;
   int cell_count(double width) const;
   void build_sweep();
+  void prepare_active(double dt);
   // GHOSTS: canonical copies may be ghosts (several ranks); VREMAP: Lees-Edwards image
   // velocities; VIRIAL: accumulate the impulse virial
   template <bool GHOSTS, bool VREMAP, bool VIRIAL> void sweep_colour(int colour, double dt);

@@ -15,6 +15,7 @@
 #include "neigh_list.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace LAMMPS_NS {
@@ -40,6 +41,10 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
   int **const firstneigh = list->firstneigh;
   const double *const cutsq_flat = cutsq[0];
 
+  constexpr int CHUNK = 64;
+  int near_j[CHUNK];
+  double near_rsq[CHUNK];
+
   DPDRot::PairState ps;
   DPDRot::PairResult res;
   ps.noise_scale = 1.0 / std::sqrt(update->dt);
@@ -57,18 +62,31 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
     const double *const cutsq_row = &cutsq_flat[itype * ntp1];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0, ti0 = 0.0, ti1 = 0.0, ti2 = 0.0;
 
-    for (int jj = 0; jj < jnum; ++jj) {
-      int j = jlist[jj];
-      // special_bonds factors are 0 or 1 (checked in init_style): 0 excludes the pair
-      if (sbmask(j) && special_lj[sbmask(j)] == 0.0) continue;
-      j &= NEIGHMASK;
-
+    // the neighbors in range are gathered first, without branches, in chunks: about
+    // half the list lies in the skin shell, at random, and a branch there would
+    // mispredict every other time
+    for (int chunk = 0; chunk < jnum; chunk += CHUNK) {
+      const int chunk_end = std::min(jnum, chunk + CHUNK);
+      int in_range = 0;
+      for (int jj = chunk; jj < chunk_end; ++jj) {
+        const int jraw = jlist[jj];
+        const int j = jraw & NEIGHMASK;
+        const double dx = xi0 - x[j][0], dy = xi1 - x[j][1], dz = xi2 - x[j][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        near_j[in_range] = j;
+        near_rsq[in_range] = rsq;
+        // special_bonds factors are 0 or 1 (checked in init_style): 0 excludes the pair;
+        // special_lj[0] = 1 for ordinary neighbors
+        in_range += (rsq < cutsq_row[type[j]]) & (rsq >= RSQ_MIN) &
+            (special_lj[sbmask(jraw)] != 0.0);
+      }
+    for (int n = 0; n < in_range; ++n) {
+      const int j = near_j[n];
+      ps.rsq = near_rsq[n];
       ps.del[0] = xi0 - x[j][0];
       ps.del[1] = xi1 - x[j][1];
       ps.del[2] = xi2 - x[j][2];
-      ps.rsq = ps.del[0] * ps.del[0] + ps.del[1] * ps.del[1] + ps.del[2] * ps.del[2];
       const int jtype = type[j];
-      if (ps.rsq >= cutsq_row[jtype] || ps.rsq < RSQ_MIN) continue;
 
       const int kind = kind_row[jtype];
       const bool shear = DISSIPATIVE && DPDRot::kind_has_shear(kind);
@@ -115,6 +133,7 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
       if (EVFLAG)
         tally(i, j, EFLAG ? res.energy : 0.0, res.f[0], res.f[1], res.f[2], ps.del[0],
               ps.del[1], ps.del[2]);
+    }
     }
     f[i][0] += fi0;
     f[i][1] += fi1;
