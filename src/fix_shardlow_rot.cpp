@@ -219,9 +219,18 @@ void FixShardlowRot::build_sweep()
 
   // canonical copy of each atom on this rank: the owned one, else the first ghost;
   // per-atom inverse mass and moment of inertia
-  canonical.clear();
-  canonical.reserve(nall);
-  for (int i = 0; i < nall; i++) canonical.emplace(tag[i], i);
+  tagint max_tag = 0;
+  for (int i = 0; i < nall; i++) max_tag = std::max(max_tag, tag[i]);
+  const bool by_array = max_tag <= std::max<tagint>(1000000, 4 * static_cast<tagint>(nall));
+  canonical_hash.clear();
+  if (by_array) {
+    canonical_by_tag.resize(max_tag + 1);
+    for (int i = nall - 1; i >= 0; i--) canonical_by_tag[tag[i]] = i;    // lowest index wins
+  } else {
+    canonical_hash.reserve(nall);
+    for (int i = 0; i < nall; i++) canonical_hash.emplace(tag[i], i);
+  }
+  auto canonical = [&](tagint t) { return by_array ? canonical_by_tag[t] : canonical_hash.at(t); };
   inv_mass.resize(nall);
   inv_inertia.resize(nall);
   for (int i = 0; i < nall; i++) {
@@ -237,6 +246,10 @@ void FixShardlowRot::build_sweep()
   };
   // periodic image of copy k relative to the canonical copy c
   auto image = [&](int k, int c, int8_t *img) {
+    if (k == c) {
+      img[0] = img[1] = img[2] = 0;
+      return;
+    }
     double sk[3], sc[3];
     fractional(x[k], sk);
     fractional(x[c], sc);
@@ -291,8 +304,8 @@ void FixShardlowRot::build_sweep()
       const bool ordered = tag[i0] < tag[j0];
       sp.i = ordered ? i0 : j0;
       sp.j = ordered ? j0 : i0;
-      sp.ci = canonical.at(tag[sp.i]);
-      sp.cj = canonical.at(tag[sp.j]);
+      sp.ci = canonical(tag[sp.i]);
+      sp.cj = canonical(tag[sp.j]);
       sp.tag_i = tag[sp.i];
       sp.tag_j = tag[sp.j];
       if (shear && !(inv_inertia[sp.ci] > 0.0 && inv_inertia[sp.cj] > 0.0))
@@ -318,35 +331,40 @@ void FixShardlowRot::build_sweep()
     }
   }
 
-  // bucket by (colour, cell), then each cell's pairs by their tags
+  // bucket by (colour, cell), then each cell's pairs by their tags, then deal them out
+  // with a stride: consecutive pairs of the tag order mostly share their first
+  // particle, and a pair update that waits for the previous one's velocities leaves
+  // the core idle. Indices are sorted; the pairs then move once, into sweep order.
   std::vector<int> count(static_cast<size_t>(ncolour[0]) * ncolour[1] * ncolour[2] * ncells + 1, 0);
   for (const size_t key : order) count[key + 1]++;
   for (size_t k = 1; k < count.size(); k++) count[k] += count[k - 1];
-  std::vector<SweepPair> sorted(sweep.size());
+  std::vector<int> perm(sweep.size());
   {
     std::vector<int> fill(count.begin(), count.end() - 1);
-    for (size_t k = 0; k < sweep.size(); k++) sorted[fill[order[k]]++] = sweep[k];
+    for (size_t k = 0; k < sweep.size(); k++) perm[fill[order[k]]++] = static_cast<int>(k);
   }
-  // each cell's pairs by their tags, then dealt out with a stride: consecutive pairs
-  // of the tag order mostly share their first particle, and a pair update that waits
-  // for the previous one's velocities leaves the core idle
-  std::vector<SweepPair> cell_pairs;
+  std::vector<int> cell_perm;
   for (size_t b = 0; b + 1 < count.size(); b++) {
     const int n = count[b + 1] - count[b];
     if (n < 2) continue;
-    const auto first = sorted.begin() + count[b];
-    std::sort(first, first + n, [](const SweepPair &a, const SweepPair &c) {
-      return std::tie(a.tag_i, a.tag_j) < std::tie(c.tag_i, c.tag_j);
+    int *const first = perm.data() + count[b];
+    std::sort(first, first + n, [this](int p, int q) {
+      return std::tie(sweep[p].tag_i, sweep[p].tag_j) < std::tie(sweep[q].tag_i, sweep[q].tag_j);
     });
     if (n <= SWEEP_STRIDE) continue;
-    cell_pairs.assign(first, first + n);
+    cell_perm.assign(first, first + n);
     int k = 0;
     for (int start = 0; start < SWEEP_STRIDE; start++)
-      for (int m = start; m < n; m += SWEEP_STRIDE) first[k++] = cell_pairs[m];
+      for (int m = start; m < n; m += SWEEP_STRIDE) first[k++] = cell_perm[m];
   }
-  sweep.swap(sorted);
+  {
+    std::vector<SweepPair> sorted(sweep.size());
+    for (size_t k = 0; k < sweep.size(); k++) sorted[k] = sweep[perm[k]];
+    sweep.swap(sorted);
+  }
   reach.resize(sweep.size());
-  for (size_t k = 0; k < sweep.size(); k++) reach[k] = {sweep[k].i, sweep[k].j, sweep[k].cutsq};
+  for (size_t k = 0; k < sweep.size(); k++)
+    reach[k] = {sweep[k].i, sweep[k].j, static_cast<int>(k), sweep[k].cutsq};
   ncolours = ncolour[0] * ncolour[1] * ncolour[2];
   colour_begin.assign(ncolours + 1, 0);
   for (int c = 0; c <= ncolours; c++) colour_begin[c] = count[static_cast<size_t>(c) * ncells];
@@ -400,7 +418,7 @@ void FixShardlowRot::prepare_active(double dt)
     for (int k = colour_begin[colour]; k < colour_begin[colour + 1]; k++) {
       const SweepReach &p = reach[k];
       ActivePair &ap = active[n];
-      ap.k = k;
+      ap.k = p.k;
       ap.del[0] = x[p.i][0] - x[p.j][0];
       ap.del[1] = x[p.i][1] - x[p.j][1];
       ap.del[2] = x[p.i][2] - x[p.j][2];

@@ -59,9 +59,10 @@ class FixShardlowRot : public Fix {
     DPDRot::PairInertia inertia;  // inverse masses and moments (zero without shear)
   };
 
-  // the part of a swept pair that every step reads to find whether it is in range
+  // what every step reads of a swept pair to find whether it is in range
   struct SweepReach {
     int i, j;
+    int k;    // index in sweep
     double cutsq;
   };
 
@@ -88,7 +89,10 @@ class FixShardlowRot : public Fix {
   std::vector<double> dv, dw;     // increments of ghost canonical copies (reverse comm)
   std::vector<double> inv_mass, inv_inertia;  // per atom, at the last build
   bool ghost_pairs;               // several ranks: pairs between ghosts, comm per colour
-  std::unordered_map<tagint, int> canonical;
+  // canonical copy of each tag at the last build: an array by tag where tags are dense
+  // enough (as LAMMPS's own atom map), else a hash
+  std::vector<int> canonical_by_tag;
+  std::unordered_map<tagint, int> canonical_hash;
   DPDRot::PairNoise noise;
   int ncell[3], ncolour[3], ncolours;
   double cell_min;                // smallest cell side: cutoff + skin
