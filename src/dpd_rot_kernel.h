@@ -255,19 +255,23 @@ struct PairInertia {
   double inv_Ii, inv_Ij;
 };
 
-// e^(-x) - 1 for x >= 0: its Taylor polynomial of degree 7 up to x = 1/16 (relative
-// error < 1e-13; most pair modes at usual time steps), exp() above, where the
-// cancellation costs less than 1e-12
-inline double exp_decay_minus_one(double x)
+// e^(-x) - 1 for 0 <= x <= 1/16: its Taylor polynomial of degree 7 (relative error
+// < 1e-13), evaluated by Estrin's scheme for short dependency chains
+inline double exp_decay_series(double x)
 {
-  if (x > 0.0625) return std::exp(-x) - 1.0;
   constexpr double c2 = 1.0 / 2, c3 = 1.0 / 6, c4 = 1.0 / 24, c5 = 1.0 / 120, c6 = 1.0 / 720,
                    c7 = 1.0 / 5040;
-  // Estrin's scheme: short dependency chains
   const double x2 = x * x;
   const double lo = (1.0 - c2 * x) + x2 * (c3 - c4 * x);
   const double hi = (c5 - c6 * x) + x2 * c7;
   return -x * (lo + x2 * x2 * hi);
+}
+
+// e^(-x) - 1 for x >= 0: the series where most pair modes lie at usual time steps,
+// exp() above, where the cancellation costs less than 1e-12
+inline double exp_decay_minus_one(double x)
+{
+  return x > 0.0625 ? std::exp(-x) - 1.0 : exp_decay_series(x);
 }
 
 // Exact update of one pair's friction and noise over a step dt (Shardlow splitting,

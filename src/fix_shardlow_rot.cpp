@@ -338,24 +338,32 @@ void FixShardlowRot::build_sweep()
   std::vector<int> count(static_cast<size_t>(ncolour[0]) * ncolour[1] * ncolour[2] * ncells + 1, 0);
   for (const size_t key : order) count[key + 1]++;
   for (size_t k = 1; k < count.size(); k++) count[k] += count[k - 1];
-  std::vector<int> perm(sweep.size());
+  // sorted as contiguous (tags, index) records: comparing through the pairs would chase
+  // a pointer per comparison
+  struct TagOrder {
+    tagint tag_i, tag_j;
+    int k;
+    bool operator<(const TagOrder &o) const
+    {
+      return tag_i < o.tag_i || (tag_i == o.tag_i && tag_j < o.tag_j);
+    }
+  };
+  std::vector<TagOrder> by_tag(sweep.size());
   {
     std::vector<int> fill(count.begin(), count.end() - 1);
-    for (size_t k = 0; k < sweep.size(); k++) perm[fill[order[k]]++] = static_cast<int>(k);
+    for (size_t k = 0; k < sweep.size(); k++)
+      by_tag[fill[order[k]]++] = {sweep[k].tag_i, sweep[k].tag_j, static_cast<int>(k)};
   }
-  std::vector<int> cell_perm;
+  std::vector<int> perm(sweep.size());
   for (size_t b = 0; b + 1 < count.size(); b++) {
     const int n = count[b + 1] - count[b];
-    if (n < 2) continue;
-    int *const first = perm.data() + count[b];
-    std::sort(first, first + n, [this](int p, int q) {
-      return std::tie(sweep[p].tag_i, sweep[p].tag_j) < std::tie(sweep[q].tag_i, sweep[q].tag_j);
-    });
-    if (n <= SWEEP_STRIDE) continue;
-    cell_perm.assign(first, first + n);
+    TagOrder *const first = by_tag.data() + count[b];
+    if (n > 1) std::sort(first, first + n);
+    // dealt out with a stride (n <= stride keeps the tag order)
+    int *const out = perm.data() + count[b];
     int k = 0;
     for (int start = 0; start < SWEEP_STRIDE; start++)
-      for (int m = start; m < n; m += SWEEP_STRIDE) first[k++] = cell_perm[m];
+      for (int m = start; m < n; m += SWEEP_STRIDE) out[k++] = first[m].k;
   }
   {
     std::vector<SweepPair> sorted(sweep.size());
