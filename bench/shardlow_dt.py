@@ -91,14 +91,16 @@ def loop_time(stdout):
     return float(re.findall(r"Loop time of ([0-9.eE+-]+) on", stdout)[-1])
 
 
-COST_BLOCKS, COST_STEPS = 12, 300
+COST_BLOCKS, COST_STEPS = 8, 1000
 
 
 def cost_ratio(data, setup, nprocs, out):
     """Cost per step of shardlow/rot over mvv/rot at the same dt: the two alternate in
     blocks within one LAMMPS process (the pair style follows the fixes at each run's
     init), so both see the same machine and state; each block pair gives a ratio of
-    loop times, and the median of the ratios is returned with all of them."""
+    loop times, and the median of the ratios is returned with all of them. Blocks are
+    long enough that the sweep list built at each run's first step costs what the
+    neighbor rebuilds of a long run cost."""
     block = f"""unfix 1
 fix 1 all mvv/rot
 run {COST_STEPS}

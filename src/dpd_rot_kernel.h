@@ -101,15 +101,6 @@ template <int ENV> inline void envelope(double wd, double s, double &f, double &
   }
 }
 
-// f(r)^2 alone (the exact pair update needs no f): one sqrt fewer for s = 1/4.
-template <int ENV> inline double envelope_squared(double wd, double s)
-{
-  if (ENV == ENV_ONE) return wd * wd;
-  if (ENV == ENV_HALF) return wd;
-  if (ENV == ENV_QUARTER) return std::sqrt(wd);
-  return std::pow(wd, 2.0 * s);
-}
-
 // Conservative force magnitude F(r) along e_ij (positive = repulsive) and, if
 // wanted, the energy that vanishes at rc with dE/dr = -F.
 template <int CONS, bool ENERGY>
@@ -255,8 +246,9 @@ struct PairInertia {
   double inv_Ii, inv_Ij;
 };
 
-// e^(-x) - 1 for 0 <= x <= 1/16: its Taylor polynomial of degree 7 (relative error
-// < 1e-13), evaluated by Estrin's scheme for short dependency chains
+// e^(-x) - 1 for 0 <= x <= EXP_SERIES_MAX: its Taylor polynomial of degree 7 (relative
+// error < 1e-13), evaluated by Estrin's scheme for short dependency chains
+constexpr double EXP_SERIES_MAX = 0.0625;
 inline double exp_decay_series(double x)
 {
   constexpr double c2 = 1.0 / 2, c3 = 1.0 / 6, c4 = 1.0 / 24, c5 = 1.0 / 120, c6 = 1.0 / 720,
@@ -271,7 +263,19 @@ inline double exp_decay_series(double x)
 // exp() above, where the cancellation costs less than 1e-12
 inline double exp_decay_minus_one(double x)
 {
-  return x > 0.0625 ? std::exp(-x) - 1.0 : exp_decay_series(x);
+  return x > EXP_SERIES_MAX ? std::exp(-x) - 1.0 : exp_decay_series(x);
+}
+
+// sqrt((1 - e^(-2x)) / (2x)) for 0 <= x <= EXP_SERIES_MAX: its Taylor polynomial of
+// degree 7 (relative error < 2e-15)
+inline double noise_factor_series(double x)
+{
+  constexpr double c1 = 1.0 / 2, c2 = 5.0 / 24, c3 = 1.0 / 16, c4 = 79.0 / 5760,
+                   c5 = 3.0 / 1280, c6 = 71.0 / 193536, c7 = 113.0 / 1935360;
+  const double x2 = x * x;
+  const double lo = (1.0 - c1 * x) + x2 * (c2 - c3 * x);
+  const double hi = (c4 - c5 * x) + x2 * (c6 - c7 * x);
+  return lo + x2 * x2 * hi;
 }
 
 // Exact update of one pair's friction and noise over a step dt (Shardlow splitting,
@@ -307,26 +311,38 @@ inline void pair_update_coefficients(const PairCoeffs &c, double kT, double dt,
   out.e[0] = ex;
   out.e[1] = ey;
   out.e[2] = ez;
-  const double f2 = envelope_squared<ENV>(1.0 - r * c.rcinv, c.s);
+  double f, f2;
+  envelope<ENV>(1.0 - r * c.rcinv, c.s, f, f2);
 
+  // each mode, with x = k dt: d = e^(-x) - 1 keeps u' - u accurate when x is small; the
+  // noise impulse sqrt(kT (1 - e^(-2x)) / mu) xi is, for small x, sqrt(2 kT gamma dt) f
+  // sqrt((1 - e^(-2x))/(2x)) xi (series, no square root waiting for d), else it uses
+  // 1 - e^(-2x) = -d (2 + d): one transcendental per mode either way
+  auto mode = [&](double gamma, double mu, double &decay, double &noise) {
+    const double x = gamma * f2 * mu * dt;
+    const double inv_mu = 1.0 / mu;
+    if (x <= EXP_SERIES_MAX) {
+      decay = exp_decay_series(x) * inv_mu;
+      noise = std::sqrt(2.0 * kT * gamma * dt) * f * noise_factor_series(x);
+    } else {
+      const double d = std::exp(-x) - 1.0;
+      decay = d * inv_mu;
+      noise = std::sqrt(-kT * inv_mu * d * (2.0 + d));
+    }
+  };
   const double mu_par = m.inv_mi + m.inv_mj;
-  const double inv_mu_par = 1.0 / mu_par;
-  // d = e^(-k dt) - 1 keeps u' - u accurate when k dt is small, and
-  // 1 - e^(-2 k dt) = -d (2 + d), so one transcendental per mode
-  const double d_par = exp_decay_minus_one(c.gammaC * f2 * mu_par * dt);
-  out.decay_par = d_par * inv_mu_par;
-  const double jnoise_par = std::sqrt(-kT * inv_mu_par * d_par * (2.0 + d_par)) * p.xi_par;
-  out.noise[0] = jnoise_par * ex;
-  out.noise[1] = jnoise_par * ey;
-  out.noise[2] = jnoise_par * ez;
+  double jnoise;
+  mode(c.gammaC, mu_par, out.decay_par, jnoise);
+  jnoise *= p.xi_par;
+  out.noise[0] = jnoise * ex;
+  out.noise[1] = jnoise * ey;
+  out.noise[2] = jnoise * ez;
   out.decay_perp = 0.0;
   if (SHEAR) {
     const double mu_perp = mu_par +
         p.rsq * (p.lam_ij * p.lam_ij * m.inv_Ii + p.lam_ji * p.lam_ji * m.inv_Ij);
-    const double inv_mu_perp = 1.0 / mu_perp;
-    const double d_perp = exp_decay_minus_one(c.gammaS * f2 * mu_perp * dt);
-    out.decay_perp = d_perp * inv_mu_perp;
-    const double amp = std::sqrt(-kT * inv_mu_perp * d_perp * (2.0 + d_perp));
+    double amp;
+    mode(c.gammaS, mu_perp, out.decay_perp, amp);
     const double xin = p.xi[0] * ex + p.xi[1] * ey + p.xi[2] * ez;
     out.noise[0] += amp * (p.xi[0] - xin * ex);
     out.noise[1] += amp * (p.xi[1] - xin * ey);

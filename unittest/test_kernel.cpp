@@ -252,15 +252,6 @@ TEST(Kernel, EnvelopeSpecialisationsMatchPow)
     envelope<ENV_GENERAL>(wd, 0.25, g, g2);
     EXPECT_NEAR(f, g, 1e-14);
     EXPECT_NEAR(f2, g2, 1e-14);
-    // the squared envelope of the exact pair update
-    for (double s : {1.0, 0.5, 0.25, 0.4}) {
-      envelope<ENV_GENERAL>(wd, s, g, g2);
-      const double sq = s == 1.0 ? envelope_squared<ENV_ONE>(wd, s)
-          : s == 0.5             ? envelope_squared<ENV_HALF>(wd, s)
-          : s == 0.25            ? envelope_squared<ENV_QUARTER>(wd, s)
-                                 : envelope_squared<ENV_GENERAL>(wd, s);
-      EXPECT_NEAR(sq, g2, 1e-14) << s;
-    }
   }
 }
 
@@ -272,6 +263,15 @@ TEST(Kernel, ExpDecayMinusOneMatchesExpm1)
     EXPECT_NEAR(exp_decay_minus_one(x), ref, 1e-12 * std::fabs(ref)) << x;
   }
   EXPECT_EQ(exp_decay_minus_one(0.0), 0.0);
+}
+
+// The noise factor sqrt((1 - e^-2x)/(2x)) of the exact update's series branch.
+TEST(Kernel, NoiseFactorSeriesMatchesExpm1)
+{
+  for (double x = 1e-12; x <= EXP_SERIES_MAX; x *= 1.07) {
+    const double ref = std::sqrt(-std::expm1(-2.0 * x) / (2.0 * x));
+    EXPECT_NEAR(noise_factor_series(x), ref, 1e-14 * ref) << x;
+  }
 }
 
 // Conservative laws: F = -dE/dr (central differences), F(rc) = E(rc) = 0, F(0) = a.
