@@ -1,10 +1,13 @@
 #!/usr/bin/python3
 """Cost per step of dpd/rot against stock LAMMPS pair styles on the same solvent box
 (density 3, rc = 1, atom_style sphere, same neighbor settings, fix nve/sphere).
-Contenders run in alternation (A B C ... A B C ...) and the median of the repeats is
-reported, as ratios to stock pair_style dpd.
+Contenders run in alternation (A B C ... A B C ...) within one LAMMPS process, which
+redefines the pair style before each run, so that all see the same machine state; each
+contender's ratio to stock pair_style dpd in the same round is taken, and the median
+over the rounds is reported.
 
-  /usr/bin/python3 bench/pair_cost.py [--L 16] [--steps 500] [--repeats 3] [--out DIR]"""
+  /usr/bin/python3 bench/pair_cost.py [--L 22] [--steps 500] [--repeats 7] [--no-noise]
+      [--out DIR]"""
 
 import argparse
 import re
@@ -36,14 +39,17 @@ CONTENDERS = {
 }
 
 
-def deck(plugin, L, steps, pair):
-    return solvent_box(plugin, L=L, seed=8191) + f"""{pair}
+def deck(plugin, L, steps, repeats):
+    """All rounds of all contenders in one deck; loop times come in that order."""
+    text = solvent_box(plugin, L=L, seed=8191) + CONTENDERS["dpd"] + """
 fix 1 all nve/sphere
 timestep 0.005
-thermo {steps}
 run 200
-run {steps}
 """
+    for _ in range(repeats):
+        for pair in CONTENDERS.values():
+            text += f"{pair}\nthermo {steps}\nrun {steps}\n"
+    return text
 
 
 def noise_temperatures(build, out):
@@ -79,36 +85,33 @@ run 50000
     return lines
 
 
-def loop_time(text):
-    times = re.findall(r"Loop time of ([0-9.eE+-]+) on", text)
-    return float(times[-1])
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--L", type=float, default=16.0)
+    ap.add_argument("--L", type=float, default=22.0)
     ap.add_argument("--steps", type=int, default=500)
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--no-noise", action="store_true", help="skip the noise-kind temperatures")
     ap.add_argument("--out", default=str(REPO / "build/bench/pair_cost"))
     args = ap.parse_args()
     build = Build.find()
     out = Path(args.out)
-    times = {name: [] for name in CONTENDERS}
-    for rep in range(args.repeats):
-        for name, pair in CONTENDERS.items():
-            proc = run_deck(deck(build.plugin, args.L, args.steps, pair),
-                            out / f"{rep}_{re.sub(r'[^a-z0-9]+', '_', name)}")
-            times[name].append(loop_time(proc.stdout))
+    proc = run_deck(deck(build.plugin, args.L, args.steps, args.repeats), out / "rounds")
+    loops = [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+) on", proc.stdout)][1:]
+    names = list(CONTENDERS)
+    rounds = np.array(loops).reshape(args.repeats, len(names))
+    times = {name: rounds[:, k] for k, name in enumerate(names)}
     natoms = int(3 * args.L**3)
-    base = np.median(times["dpd"])
     rows = []
-    print(f"{natoms} atoms, {args.steps} steps, median of {args.repeats} alternated repeats")
+    print(f"{natoms} atoms, {args.steps} steps, {args.repeats} rounds in one process; "
+          "ratios: median over rounds (quartiles)")
     for name, t in times.items():
         med = float(np.median(t))
-        rows.append((name, med, med / base, med / (natoms * args.steps) * 1e9))
-        print(f"  {name:26s} {med:8.3f} s   {med / base:5.2f} x dpd   "
+        r = t / times["dpd"]
+        rows.append((name, med, float(np.median(r)), med / (natoms * args.steps) * 1e9))
+        print(f"  {name:26s} {med:8.3f} s   {rows[-1][2]:5.2f} x dpd "
+              f"({np.percentile(r, 25):.2f}, {np.percentile(r, 75):.2f})   "
               f"{rows[-1][3]:6.1f} ns/atom-step")
-    ratio = lambda a, b: float(np.median(times[a]) / np.median(times[b]))
+    ratio = lambda a, b: float(np.median(times[a] / times[b]))
     print(f"  dpd/rot full / dpd/ext at s=1:    {ratio('dpd/rot full s=1', 'dpd/ext s=1'):.2f}")
     print(f"  dpd/rot full / dpd/ext at s=0.25: {ratio('dpd/rot full s=0.25', 'dpd/ext s=0.25'):.2f}")
     out.mkdir(parents=True, exist_ok=True)
@@ -121,8 +124,10 @@ def main():
     ax.set_xlabel("time per step / stock pair_style dpd")
     fig.tight_layout()
     fig.savefig(out / "pair_cost.png", dpi=110)
-    (out / "noise_kT.txt").write_text("\n".join(noise_temperatures(build, out)) + "\n")
-    print(f"wrote {out / 'pair_cost.csv'}, {out / 'pair_cost.png'} and {out / 'noise_kT.txt'}")
+    print(f"wrote {out / 'pair_cost.csv'} and {out / 'pair_cost.png'}")
+    if not args.no_noise:
+        (out / "noise_kT.txt").write_text("\n".join(noise_temperatures(build, out)) + "\n")
+        print(f"wrote {out / 'noise_kT.txt'}")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Scaling benchmarks: fused dpd/rot ... exp b against hybrid/overlay dpd/rot + exp/colloid
 on a phi = 0.3 suspension; cost per atom-step from 3k to 400k atoms; 2 MPI ranks and
-2 OpenMP threads against 1. Contenders alternate (A B A B ...) and medians are reported.
+2 OpenMP threads against 1. Contenders alternate (A B A B ...) and medians are reported;
+fused and overlay alternate within one LAMMPS process.
 
   /usr/bin/python3 bench/scaling.py [--repeats 3] [--out DIR]"""
 
@@ -104,26 +105,38 @@ def alternate(build, contenders, repeats, out):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--only", choices=("fused", "size", "parallel"), help="one part only")
     ap.add_argument("--out", default=str(REPO / "build/bench/scaling"))
     args = ap.parse_args()
     build = Build.find()
     out = Path(args.out)
     lines = []
 
-    for name, pairs in (("provisional set", (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY)),
-                        ("calibrated set", (CALIBRATED_FUSED, CALIBRATED_OVERLAY))):
-        med, _ = alternate(build, {"fused": (suspension(build.plugin, pairs[0], 1000), {}),
-                                   "overlay": (suspension(build.plugin, pairs[1], 1000), {})},
-                           args.repeats, out / f"fused_{name.split()[0]}")
+    # fused and overlay alternate within one process (the pair style is redefined before
+    # each run) on the same suspension; the median of the per-round ratios
+    want = lambda part: args.only in (None, part)
+    pair_sets = (("provisional set", (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY)),
+                 ("calibrated set", (CALIBRATED_FUSED, CALIBRATED_OVERLAY)))
+    for name, (fused, overlay) in pair_sets if want("fused") else ():
+        steps, rounds = 1000, 2 * args.repeats + 1
+        text = (suspension(build.plugin, fused, steps)
+                + f"{overlay}run {steps}\n{fused}run {steps}\n" * rounds)
+        loops = [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+) on",
+                                              run_deck(text, out / f"fused_{name.split()[0]}").stdout)]
+        loops = loops[2:]    # after the deck's warm-up and first fused run
+        t_over, t_fused = np.array(loops[0::2]), np.array(loops[1::2])
+        ratio = t_over / t_fused
         lines.append(f"fused dpd/rot exp b vs hybrid/overlay, phi = 0.3, L = 12, {name}: "
-                     f"{med['fused']:.2f} s vs {med['overlay']:.2f} s -> "
-                     f"{med['overlay'] / med['fused']:.2f}x faster")
+                     f"{np.median(t_fused):.2f} s vs {np.median(t_over):.2f} s per {steps} steps -> "
+                     f"{np.median(ratio):.2f}x faster (median of {rounds} rounds in one process; "
+                     f"quartiles {np.percentile(ratio, 25):.2f}, {np.percentile(ratio, 75):.2f})")
+        print(lines[-1], flush=True)
 
     # the same number of atom-steps (8e6) at every size, after 100 steps of start-up
     sizes = {"3k": 10.0, "24k": 20.0, "100k": 32.2, "400k": 51.1}
     steps = {"3k": 2700, "24k": 330, "100k": 80, "400k": 20}
-    per = {}
-    for style, pair in (("dpd/rot", SOLVENT_PAIR), ("stock dpd", STOCK_PAIR)):
+    per, n = {}, {}
+    for style, pair in (("dpd/rot", SOLVENT_PAIR), ("stock dpd", STOCK_PAIR)) if want("size") else ():
         med, n = alternate(build, {k: (solvent(build.plugin, L, steps[k], pair), {})
                                    for k, L in sizes.items()}, args.repeats, out / "size")
         per[style] = {k: med[k] / (n[k] * steps[k]) * 1e9 for k in sizes}
@@ -132,27 +145,31 @@ def main():
             f"{k} ({n[k]} atoms) {per[style][k]:.0f} ns ({per[style][k] / base:.2f})" for k in sizes))
 
     deck = solvent(build.plugin, 22.0, 300)
-    med, _ = alternate(build, {"1 rank": (deck, {}), "2 ranks": (deck, {"nprocs": 2}),
-                               "1 thread omp": (deck, {"args": ["-sf", "omp", "-pk", "omp", "1"]}),
-                               "2 threads omp": (deck, {"args": ["-sf", "omp", "-pk", "omp", "2"]})},
-                       args.repeats, out / "parallel")
-    lines.append(f"32k atoms: 2 MPI ranks {med['1 rank'] / med['2 ranks']:.2f}x faster than 1; "
-                 f"2 OpenMP threads {med['1 thread omp'] / med['2 threads omp']:.2f}x faster than 1")
+    med, _ = {}, None
+    if want("parallel"):
+        med, _ = alternate(
+            build, {"1 rank": (deck, {}), "2 ranks": (deck, {"nprocs": 2}),
+                    "1 thread omp": (deck, {"args": ["-sf", "omp", "-pk", "omp", "1"]}),
+                    "2 threads omp": (deck, {"args": ["-sf", "omp", "-pk", "omp", "2"]})},
+            args.repeats, out / "parallel")
+        lines.append(f"32k atoms: 2 MPI ranks {med['1 rank'] / med['2 ranks']:.2f}x faster than 1; "
+                     f"2 OpenMP threads {med['1 thread omp'] / med['2 threads omp']:.2f}x faster than 1")
 
     out.mkdir(parents=True, exist_ok=True)
-    (out / "scaling.txt").write_text("\n".join(lines) + "\n")
-    with open(out / "scaling.csv", "w") as fh:
-        fh.write("pair_style,size,atoms,ns_per_atom_step\n")
-        fh.writelines(f"{st},{k},{n[k]},{per[st][k]:.2f}\n" for st in per for k in sizes)
-    fig, ax = plt.subplots(figsize=(5, 4))
-    for st in per:
-        ax.semilogx([n[k] for k in sizes], [per[st][k] for k in sizes], "o-", label=st)
-    ax.legend()
-    ax.set_xlabel("atoms")
-    ax.set_ylabel("ns per atom-step")
-    ax.set_ylim(0, None)
-    fig.tight_layout()
-    fig.savefig(out / "scaling.png", dpi=110)
+    (out / f"scaling{'_' + args.only if args.only else ''}.txt").write_text("\n".join(lines) + "\n")
+    if per:
+        with open(out / "scaling.csv", "w") as fh:
+            fh.write("pair_style,size,atoms,ns_per_atom_step\n")
+            fh.writelines(f"{st},{k},{n[k]},{per[st][k]:.2f}\n" for st in per for k in sizes)
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for st in per:
+            ax.semilogx([n[k] for k in sizes], [per[st][k] for k in sizes], "o-", label=st)
+        ax.legend()
+        ax.set_xlabel("atoms")
+        ax.set_ylabel("ns per atom-step")
+        ax.set_ylim(0, None)
+        fig.tight_layout()
+        fig.savefig(out / "scaling.png", dpi=110)
     print("\n".join(lines))
     print(f"wrote {out / 'scaling.txt'}, scaling.csv and scaling.png")
 

@@ -1,10 +1,12 @@
 #!/usr/bin/python3
-"""Stability map of the explicit integrator over dt x gammaS_cs x inertia factor k
-(I = k m R^2, fix mvv/rot lambda 0.5): which runs stay finite with all of solvent and
-colloid translational and spin kT within 5% of 1, which drift, which blow up (and that a
-blow-up ends in an ERROR, never in silent NaN).
+"""Stability map of an integrator over dt x gammaS_cs x inertia factor k (I = k m R^2):
+the explicit fix mvv/rot (lambda 0.5) or fix shardlow/rot (with mvv/rot for the
+conservative forces, over a wider range of dt). Which runs stay finite with all of solvent
+and colloid translational and spin kT within 5% of 1, which drift, which blow up (and that
+a blow-up ends in an ERROR, never in silent NaN).
 
-  /usr/bin/python3 bench/stability_map.py [--time 2] [--out DIR]"""
+  /usr/bin/python3 bench/stability_map.py [--integrator mvv/rot|shardlow/rot] [--time 2]
+      [--out DIR]"""
 
 import argparse
 import itertools
@@ -19,12 +21,13 @@ sys.path.insert(0, str(REPO / "python"))
 from dpdrot import Build, parse_thermo, run_deck  # noqa: E402
 from dpdrot.decks import mixture  # noqa: E402
 
-DTS = [1e-4, 2e-4, 3e-4, 5e-4]
+DTS = {"mvv/rot": [1e-4, 2e-4, 3e-4, 5e-4],
+       "shardlow/rot": [1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 5e-3]}
 GAMMAS = [450.0, 900.0, 1800.0]
 INERTIA = [0.1, 0.4, 1.0]
 
 
-def deck(build, dt, gammaS, k, sim_time):
+def deck(build, integrator, dt, gammaS, k, sim_time):
     pairs = f"""pair_style dpd/rot 1.0 1.0 34387
 pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
 pair_coeff 1 2 30.0 500 {gammaS} 0.25 1.6 exp 3.0
@@ -32,6 +35,7 @@ pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
 """
     every = max(1, int(round(0.01 / dt)))
     return mixture(build.plugin, L=7.0, ncol=26, pairs=pairs) + f"""
+{"fix 0 all shardlow/rot inertia " + str(k) if integrator == "shardlow/rot" else ""}
 fix 1 all mvv/rot inertia {k}
 compute ts sol temp
 compute_modify ts extra/dof 0
@@ -78,18 +82,21 @@ def plot(csv_path, png_path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--integrator", choices=tuple(DTS), default="mvv/rot")
     ap.add_argument("--time", type=float, default=2.0)
-    ap.add_argument("--out", default=str(REPO / "build/bench/stability_map"))
+    ap.add_argument("--out", default=None, help="default build/bench/stability_map[_shardlow]")
     ap.add_argument("--plot-only", action="store_true", help="redraw the PNG from the CSV")
     args = ap.parse_args()
-    out = Path(args.out)
+    suffix = "_shardlow" if args.integrator == "shardlow/rot" else ""
+    out = Path(args.out or REPO / f"build/bench/stability_map{suffix}")
     if args.plot_only:
         plot(out / "stability_map.csv", out / "stability_map.png")
         return
     build = Build.find()
     rows = []
-    for dt, g, k in itertools.product(DTS, GAMMAS, INERTIA):
-        proc = run_deck(deck(build, dt, g, k, args.time), out / f"dt{dt:g}_g{g:g}_k{k:g}",
+    for dt, g, k in itertools.product(DTS[args.integrator], GAMMAS, INERTIA):
+        proc = run_deck(deck(build, args.integrator, dt, g, k, args.time),
+                        out / f"dt{dt:g}_g{g:g}_k{k:g}",
                         check=False, timeout=3600)
         runs = parse_thermo(proc.stdout)
         finite = all(np.all(np.isfinite(v)) for r in runs for v in r.values())
