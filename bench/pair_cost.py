@@ -41,10 +41,14 @@ CONTENDERS = {
 
 def deck(plugin, L, steps, repeats):
     """All rounds of all contenders in one deck; loop times come in that order."""
+    # create_atoms leaves the atoms in random order and LAMMPS sorts them only every 1000
+    # steps: the start-up sorts them, as any longer run would have
     text = solvent_box(plugin, L=L, seed=8191) + CONTENDERS["dpd"] + """
 fix 1 all nve/sphere
 timestep 0.005
+atom_modify sort 20 0.0
 run 200
+atom_modify sort 1000 0.0
 """
     for _ in range(repeats):
         for pair in CONTENDERS.values():

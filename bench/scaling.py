@@ -40,10 +40,14 @@ STOCK_PAIR = "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5\n"
 
 
 def solvent(plugin, L, steps, pair=SOLVENT_PAIR):
+    # atoms come from create_atoms in random order, and LAMMPS sorts them spatially only
+    # every 1000 steps: the start-up sorts them, as any longer run would have
     return solvent_box(plugin, L=L, seed=8191) + pair + f"""fix 1 all nve/sphere
 timestep 0.005
 thermo {steps}
+atom_modify sort 20 0.0
 run 100
+atom_modify sort 1000 0.0
 run {steps}
 """
 
@@ -86,19 +90,36 @@ def natoms(text):
     return int(re.findall(r"for \d+ steps with (\d+) atoms", text)[-1])
 
 
+def pair_time(text):
+    """the Pair line of the last run's timing breakdown (average over ranks)"""
+    return float(re.findall(r"^Pair\s+\|\s+\S+\s+\|\s+(\S+)", text, re.M)[-1])
+
+
+def builds(text):
+    return int(re.findall(r"Neighbor list builds = (\d+)", text)[-1])
+
+
 def timed(build, deck, out, **kw):
     proc = run_deck(deck, out, **kw)
-    return loop_time(proc.stdout), natoms(proc.stdout)
+    return loop_time(proc.stdout), natoms(proc.stdout), pair_time(proc.stdout), builds(proc.stdout)
 
 
-def alternate(build, contenders, repeats, out):
+def alternate(build, contenders, repeats, out, details=None):
+    """median loop times and the sizes; with details (a dict), also the median pair
+    times and neighbor-list builds of each contender"""
     times = {k: [] for k in contenders}
+    pairs = {k: [] for k in contenders}
+    nbuild = {k: [] for k in contenders}
     sizes = {}
     for rep in range(repeats):
         for name, (deck, kw) in contenders.items():
-            t, n = timed(build, deck, out / f"{rep}_{re.sub(r'[^a-z0-9]+', '_', name)}", **kw)
+            t, n, tp, nb = timed(build, deck, out / f"{rep}_{re.sub(r'[^a-z0-9]+', '_', name)}", **kw)
             times[name].append(t)
+            pairs[name].append(tp)
+            nbuild[name].append(nb)
             sizes[name] = n
+    if details is not None:
+        details.update({k: (float(np.median(pairs[k])), int(np.median(nbuild[k]))) for k in contenders})
     return {k: float(np.median(v)) for k, v in times.items()}, sizes
 
 
@@ -136,13 +157,22 @@ def main():
     sizes = {"3k": 10.0, "24k": 20.0, "100k": 32.2, "400k": 51.1}
     steps = {"3k": 2700, "24k": 330, "100k": 80, "400k": 20}
     per, n = {}, {}
+    pair_per = {}
     for style, pair in (("dpd/rot", SOLVENT_PAIR), ("stock dpd", STOCK_PAIR)) if want("size") else ():
+        details = {}
         med, n = alternate(build, {k: (solvent(build.plugin, L, steps[k], pair), {})
-                                   for k, L in sizes.items()}, args.repeats, out / "size")
+                                   for k, L in sizes.items()}, args.repeats,
+                           out / f"size_{style.replace(' ', '_').replace('/', '_')}", details)
         per[style] = {k: med[k] / (n[k] * steps[k]) * 1e9 for k in sizes}
-        base = per[style]["3k"]
+        pair_per[style] = {k: details[k][0] / (n[k] * steps[k]) * 1e9 for k in sizes}
+        base, pbase = per[style]["3k"], pair_per[style]["3k"]
         lines.append(f"cost per atom-step ({style}): " + ", ".join(
             f"{k} ({n[k]} atoms) {per[style][k]:.0f} ns ({per[style][k] / base:.2f})" for k in sizes))
+        lines.append(f"  pair style alone ({style}): " + ", ".join(
+            f"{k} {pair_per[style][k]:.0f} ns ({pair_per[style][k] / pbase:.2f})" for k in sizes))
+        lines.append(f"  neighbor-list builds per 100 steps ({style}): " + ", ".join(
+            f"{k} {100 * details[k][1] / steps[k]:.1f}" for k in sizes))
+        print("\n".join(lines[-3:]), flush=True)
 
     deck = solvent(build.plugin, 22.0, 300)
     med, _ = {}, None
@@ -159,11 +189,14 @@ def main():
     (out / f"scaling{'_' + args.only if args.only else ''}.txt").write_text("\n".join(lines) + "\n")
     if per:
         with open(out / "scaling.csv", "w") as fh:
-            fh.write("pair_style,size,atoms,ns_per_atom_step\n")
-            fh.writelines(f"{st},{k},{n[k]},{per[st][k]:.2f}\n" for st in per for k in sizes)
+            fh.write("pair_style,size,atoms,ns_per_atom_step,pair_ns_per_atom_step\n")
+            fh.writelines(f"{st},{k},{n[k]},{per[st][k]:.2f},{pair_per[st][k]:.2f}\n"
+                          for st in per for k in sizes)
         fig, ax = plt.subplots(figsize=(5, 4))
         for st in per:
-            ax.semilogx([n[k] for k in sizes], [per[st][k] for k in sizes], "o-", label=st)
+            ax.semilogx([n[k] for k in sizes], [per[st][k] for k in sizes], "o-", label=f"{st}, step")
+            ax.semilogx([n[k] for k in sizes], [pair_per[st][k] for k in sizes], "s--",
+                        label=f"{st}, pair style")
         ax.legend()
         ax.set_xlabel("atoms")
         ax.set_ylabel("ns per atom-step")
@@ -171,7 +204,8 @@ def main():
         fig.tight_layout()
         fig.savefig(out / "scaling.png", dpi=110)
     print("\n".join(lines))
-    print(f"wrote {out / 'scaling.txt'}, scaling.csv and scaling.png")
+    print(f"wrote {out}/scaling{'_' + args.only if args.only else ''}.txt"
+          + (", scaling.csv and scaling.png" if per else ""))
 
 
 if __name__ == "__main__":

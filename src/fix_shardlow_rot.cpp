@@ -13,7 +13,7 @@
    coloured by the parity of their indices (the last cell of an odd periodic row gets a
    third colour). Two pairs that share a particle lie in the same or in adjacent cells,
    so the pairs of one colour in different cells are independent: a rank processes the cells whose
-   centres it owns, each cell's pairs in the order of their tags, and the eight
+   centres it owns, each cell's pairs in an order fixed by their tags, and the
    colours follow one another with a forward communication of velocities and spins
    before and a reverse communication of their increments after (8 to 27 colours). Every particle is
    changed in one cell per colour, on one rank, through one copy, so the result does
@@ -372,7 +372,7 @@ void FixShardlowRot::build_sweep()
   }
   reach.resize(sweep.size());
   for (size_t k = 0; k < sweep.size(); k++)
-    reach[k] = {sweep[k].i, sweep[k].j, static_cast<int>(k), sweep[k].cutsq};
+    reach[k] = {sweep[k].i, sweep[k].j, sweep[k].cutsq};
   ncolours = ncolour[0] * ncolour[1] * ncolour[2];
   colour_begin.assign(ncolours + 1, 0);
   for (int c = 0; c <= ncolours; c++) colour_begin[c] = count[static_cast<size_t>(c) * ncells];
@@ -426,7 +426,7 @@ void FixShardlowRot::prepare_active(double dt)
     for (int k = colour_begin[colour]; k < colour_begin[colour + 1]; k++) {
       const SweepReach &p = reach[k];
       ActivePair &ap = active[n];
-      ap.k = p.k;
+      ap.k = k;
       ap.del[0] = x[p.i][0] - x[p.j][0];
       ap.del[1] = x[p.i][1] - x[p.j][1];
       ap.del[2] = x[p.i][2] - x[p.j][2];

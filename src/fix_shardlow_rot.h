@@ -62,7 +62,6 @@ class FixShardlowRot : public Fix {
   // what every step reads of a swept pair to find whether it is in range
   struct SweepReach {
     int i, j;
-    int k;    // index in sweep
     double cutsq;
   };
 
