@@ -10,7 +10,6 @@ over the rounds is reported.
       [--out DIR]"""
 
 import argparse
-import re
 import sys
 from pathlib import Path
 
@@ -24,8 +23,9 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from dpdrot import Build, block_average, parse_thermo, run_deck  # noqa: E402
-from dpdrot.decks import GROUP_TEMPERATURES, MIXTURE_PAIRS, mixture, solvent_box  # noqa: E402
+from dpdrot import Build, block_average, loop_times, parse_thermo, run_deck  # noqa: E402
+from dpdrot.decks import (GROUP_TEMPERATURES, MIXTURE_PAIRS, mixture, solvent_box,  # noqa: E402
+                          sorted_startup)
 
 CONTENDERS = {
     "dpd": "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5",
@@ -41,15 +41,10 @@ CONTENDERS = {
 
 def deck(plugin, L, steps, repeats):
     """All rounds of all contenders in one deck; loop times come in that order."""
-    # create_atoms leaves the atoms in random order and LAMMPS sorts them only every 1000
-    # steps: the start-up sorts them, as any longer run would have
     text = solvent_box(plugin, L=L, seed=8191) + CONTENDERS["dpd"] + """
 fix 1 all nve/sphere
 timestep 0.005
-atom_modify sort 20 0.0
-run 200
-atom_modify sort 1000 0.0
-"""
+""" + sorted_startup(200)
     for _ in range(repeats):
         for pair in CONTENDERS.values():
             text += f"{pair}\nthermo {steps}\nrun {steps}\n"
@@ -100,7 +95,7 @@ def main():
     build = Build.find()
     out = Path(args.out)
     proc = run_deck(deck(build.plugin, args.L, args.steps, args.repeats), out / "rounds")
-    loops = [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+) on", proc.stdout)][1:]
+    loops = loop_times(proc.stdout)[1:]
     names = list(CONTENDERS)
     rounds = np.array(loops).reshape(args.repeats, len(names))
     times = {name: rounds[:, k] for k, name in enumerate(names)}

@@ -21,9 +21,9 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from dpdrot import Build, run_deck  # noqa: E402
+from dpdrot import Build, loop_times, run_deck  # noqa: E402
 from dpdrot.decks import (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, overlay_pairs,  # noqa: E402
-                          solvent_box)
+                          solvent_box, sorted_startup)
 
 SOLVENT_PAIR = "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
 
@@ -40,16 +40,9 @@ STOCK_PAIR = "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5\n"
 
 
 def solvent(plugin, L, steps, pair=SOLVENT_PAIR):
-    # atoms come from create_atoms in random order, and LAMMPS sorts them spatially only
-    # every 1000 steps: the start-up sorts them, as any longer run would have
-    return solvent_box(plugin, L=L, seed=8191) + pair + f"""fix 1 all nve/sphere
-timestep 0.005
-thermo {steps}
-atom_modify sort 20 0.0
-run 100
-atom_modify sort 1000 0.0
-run {steps}
-"""
+    return (solvent_box(plugin, L=L, seed=8191) + pair
+            + f"fix 1 all nve/sphere\ntimestep 0.005\nthermo {steps}\n"
+            + sorted_startup(100) + f"run {steps}\n")
 
 
 def suspension(plugin, pairs, steps, L=12.0, phi=0.3):
@@ -83,7 +76,7 @@ run {steps}
 
 
 def loop_time(text):
-    return float(re.findall(r"Loop time of ([0-9.eE+-]+) on", text)[-1])
+    return loop_times(text)[-1]
 
 
 def natoms(text):
@@ -142,8 +135,7 @@ def main():
         steps, rounds = 1000, 2 * args.repeats + 1
         text = (suspension(build.plugin, fused, steps)
                 + f"{overlay}run {steps}\n{fused}run {steps}\n" * rounds)
-        loops = [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+) on",
-                                              run_deck(text, out / f"fused_{name.split()[0]}").stdout)]
+        loops = loop_times(run_deck(text, out / f"fused_{name.split()[0]}").stdout)
         loops = loops[2:]    # after the deck's warm-up and first fused run
         t_over, t_fused = np.array(loops[0::2]), np.array(loops[1::2])
         ratio = t_over / t_fused

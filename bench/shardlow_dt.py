@@ -18,7 +18,6 @@ of the pure solvent from reverse Poiseuille flow (L = 8, 60 time units) against 
 dt = 0.0005. Writes shardlow_dt.csv and shardlow_dt.png."""
 
 import argparse
-import re
 import sys
 import time
 from pathlib import Path
@@ -33,7 +32,7 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from dpdrot import Build, LammpsError, block_average, parse_thermo, run_deck  # noqa: E402
+from dpdrot import Build, LammpsError, block_average, loop_times, parse_thermo, run_deck  # noqa: E402
 from dpdrot.decks import GROUP_TEMPERATURES, MIXTURE_PAIRS, mixture  # noqa: E402
 from dpdrot.solvent import rpf  # noqa: E402
 
@@ -87,10 +86,6 @@ run {steps}
 """
 
 
-def loop_time(stdout):
-    return float(re.findall(r"Loop time of ([0-9.eE+-]+) on", stdout)[-1])
-
-
 COST_BLOCKS, COST_STEPS = 8, 1000
 
 
@@ -112,8 +107,7 @@ unfix 0
 """
     text = deck(data, setup, "mvv/rot", 0.0002, COST_STEPS, 0, COST_STEPS)
     proc = run_deck(text + block * COST_BLOCKS, out, nprocs=nprocs)
-    loops = [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+) on", proc.stdout)]
-    loops = loops[2:]    # after the warm-up runs of the deck
+    loops = loop_times(proc.stdout)[2:]    # after the warm-up runs of the deck
     ratios = np.array(loops[1::2]) / np.array(loops[0::2])
     return float(np.median(ratios)), ratios
 

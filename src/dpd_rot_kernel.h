@@ -321,14 +321,10 @@ inline void pair_update_coefficients(const PairCoeffs &c, double kT, double dt,
   auto mode = [&](double gamma, double mu, double &decay, double &noise) {
     const double x = gamma * f2 * mu * dt;
     const double inv_mu = 1.0 / mu;
-    if (x <= EXP_SERIES_MAX) {
-      decay = exp_decay_series(x) * inv_mu;
-      noise = std::sqrt(2.0 * kT * gamma * dt) * f * noise_factor_series(x);
-    } else {
-      const double d = std::exp(-x) - 1.0;
-      decay = d * inv_mu;
-      noise = std::sqrt(-kT * inv_mu * d * (2.0 + d));
-    }
+    const double d = exp_decay_minus_one(x);
+    decay = d * inv_mu;
+    noise = x <= EXP_SERIES_MAX ? std::sqrt(2.0 * kT * gamma * dt) * f * noise_factor_series(x)
+                                : std::sqrt(-kT * inv_mu * d * (2.0 + d));
   };
   const double mu_par = m.inv_mi + m.inv_mj;
   double jnoise;

@@ -4,8 +4,8 @@
    Shardlow splitting for pair style dpd/rot: the pair style computes only the
    conservative forces (integrated by fix nve/sphere or mvv/rot), while this fix
    sweeps the pairs at the start of every step and integrates each pair's friction
-   and noise exactly (DPDRot::pair_update_coefficients, apply_pair_update), conserving linear and angular
-   momentum to round-off.
+   and noise exactly (DPDRot::pair_update_coefficients, apply_pair_update),
+   conserving linear and angular momentum to round-off.
 
    Parallel sweep, independent of the decomposition: space is cut into a global grid
    of cells no smaller than cutoff + skin (in fractional coordinates), each pair
@@ -430,8 +430,8 @@ void FixShardlowRot::prepare_active(double dt)
       ap.del[0] = x[p.i][0] - x[p.j][0];
       ap.del[1] = x[p.i][1] - x[p.j][1];
       ap.del[2] = x[p.i][2] - x[p.j][2];
-      const double rsq = ap.del[0] * ap.del[0] + ap.del[1] * ap.del[1] + ap.del[2] * ap.del[2];
-      n += (rsq < p.cutsq) & (rsq >= 1.0e-20);
+      ap.rsq = ap.del[0] * ap.del[0] + ap.del[1] * ap.del[1] + ap.del[2] * ap.del[2];
+      n += (ap.rsq < p.cutsq) & (ap.rsq >= 1.0e-20);
     }
     active_begin[colour + 1] = n;
   }
@@ -443,7 +443,7 @@ void FixShardlowRot::prepare_active(double dt)
     ActivePair &ap = active[a];
     const SweepPair &sp = sweep[ap.k];
     for (int d = 0; d < 3; d++) ps.del[d] = ap.del[d];
-    ps.rsq = ps.del[0] * ps.del[0] + ps.del[1] * ps.del[1] + ps.del[2] * ps.del[2];
+    ps.rsq = ap.rsq;
     ps.lam_ij = sp.lam_ij;
     ps.lam_ji = 1.0 - sp.lam_ij;
     if (DPDRot::kind_has_shear(sp.kind))

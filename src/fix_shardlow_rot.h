@@ -78,7 +78,7 @@ class FixShardlowRot : public Fix {
   // velocities (positions and noise stay fixed during the sweep)
   struct ActivePair {
     int k;    // index in sweep
-    double del[3];
+    double del[3], rsq;
     DPDRot::PairUpdate update;
   };
   // this step's pairs in range, by colour: active[active_begin[c] .. active_begin[c+1]);

@@ -80,60 +80,60 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
         in_range += (rsq < cutsq_row[type[j]]) & (rsq >= RSQ_MIN) &
             (special_lj[sbmask(jraw)] != 0.0);
       }
-    for (int n = 0; n < in_range; ++n) {
-      const int j = near_j[n];
-      ps.rsq = near_rsq[n];
-      ps.del[0] = xi0 - x[j][0];
-      ps.del[1] = xi1 - x[j][1];
-      ps.del[2] = xi2 - x[j][2];
-      const int jtype = type[j];
+      for (int n = 0; n < in_range; ++n) {
+        const int j = near_j[n];
+        ps.rsq = near_rsq[n];
+        ps.del[0] = xi0 - x[j][0];
+        ps.del[1] = xi1 - x[j][1];
+        ps.del[2] = xi2 - x[j][2];
+        const int jtype = type[j];
 
-      const int kind = kind_row[jtype];
-      const bool shear = DISSIPATIVE && DPDRot::kind_has_shear(kind);
-      if (!DISSIPATIVE) {
-        DPDRot::evaluate_conservative_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
-      } else {
-        ps.dv[0] = v[i][0] - v[j][0];
-        ps.dv[1] = v[i][1] - v[j][1];
-        ps.dv[2] = v[i][2] - v[j][2];
-        if (shear) {
-          ps.wi[0] = omega[i][0];
-          ps.wi[1] = omega[i][1];
-          ps.wi[2] = omega[i][2];
-          ps.wj[0] = omega[j][0];
-          ps.wj[1] = omega[j][1];
-          ps.wj[2] = omega[j][2];
-          ps.lam_ij = DPDRot::lambda_weight(radi, radius[j]);
-          ps.lam_ji = 1.0 - ps.lam_ij;
-          noise.draw<NOISE, true>(step, tagi, tag[j], ps.xi_par, ps.xi);
+        const int kind = kind_row[jtype];
+        const bool shear = DISSIPATIVE && DPDRot::kind_has_shear(kind);
+        if (!DISSIPATIVE) {
+          DPDRot::evaluate_conservative_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
         } else {
-          noise.draw<NOISE, false>(step, tagi, tag[j], ps.xi_par, ps.xi);
+          ps.dv[0] = v[i][0] - v[j][0];
+          ps.dv[1] = v[i][1] - v[j][1];
+          ps.dv[2] = v[i][2] - v[j][2];
+          if (shear) {
+            ps.wi[0] = omega[i][0];
+            ps.wi[1] = omega[i][1];
+            ps.wi[2] = omega[i][2];
+            ps.wj[0] = omega[j][0];
+            ps.wj[1] = omega[j][1];
+            ps.wj[2] = omega[j][2];
+            ps.lam_ij = DPDRot::lambda_weight(radi, radius[j]);
+            ps.lam_ji = 1.0 - ps.lam_ij;
+            noise.draw<NOISE, true>(step, tagi, tag[j], ps.xi_par, ps.xi);
+          } else {
+            noise.draw<NOISE, false>(step, tagi, tag[j], ps.xi_par, ps.xi);
+          }
+          DPDRot::evaluate_pair_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
         }
-        DPDRot::evaluate_pair_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
-      }
 
-      fi0 += res.f[0];
-      fi1 += res.f[1];
-      fi2 += res.f[2];
-      if (shear) {
-        ti0 += res.ti[0];
-        ti1 += res.ti[1];
-        ti2 += res.ti[2];
-      }
-      if (NEWTON_PAIR || j < nlocal) {
-        f[j][0] -= res.f[0];
-        f[j][1] -= res.f[1];
-        f[j][2] -= res.f[2];
+        fi0 += res.f[0];
+        fi1 += res.f[1];
+        fi2 += res.f[2];
         if (shear) {
-          torque[j][0] += res.tj[0];
-          torque[j][1] += res.tj[1];
-          torque[j][2] += res.tj[2];
+          ti0 += res.ti[0];
+          ti1 += res.ti[1];
+          ti2 += res.ti[2];
         }
+        if (NEWTON_PAIR || j < nlocal) {
+          f[j][0] -= res.f[0];
+          f[j][1] -= res.f[1];
+          f[j][2] -= res.f[2];
+          if (shear) {
+            torque[j][0] += res.tj[0];
+            torque[j][1] += res.tj[1];
+            torque[j][2] += res.tj[2];
+          }
+        }
+        if (EVFLAG)
+          tally(i, j, EFLAG ? res.energy : 0.0, res.f[0], res.f[1], res.f[2], ps.del[0],
+                ps.del[1], ps.del[2]);
       }
-      if (EVFLAG)
-        tally(i, j, EFLAG ? res.energy : 0.0, res.f[0], res.f[1], res.f[2], ps.del[0],
-              ps.del[1], ps.del[2]);
-    }
     }
     f[i][0] += fi0;
     f[i][1] += fi1;

@@ -1,7 +1,7 @@
 """DPD-ROT analysis and run helpers (numpy/scipy/matplotlib from Debian)."""
 
-from .runner import (Build, LammpsError, parse_thermo, read_dump_box,  # noqa: F401
-                     read_dump_frames, read_pair_table, run_deck)
+from .runner import (Build, LammpsError, loop_times, parse_thermo,  # noqa: F401
+                     read_dump_box, read_dump_frames, read_pair_table, run_deck)
 from .stats import (BlockStats, block_average, diffusion_coefficient,  # noqa: F401
                     msd_multi_origin)
 from .structure import rdf  # noqa: F401

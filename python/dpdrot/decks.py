@@ -30,6 +30,13 @@ neigh_modify every 1 delay 0 check yes
 """
 
 
+def sorted_startup(steps):
+    """A start-up run that sorts the atoms spatially: create_atoms leaves them in random
+    order and LAMMPS sorts only every 1000 steps, which a long run would have done; the
+    default sorting resumes after it."""
+    return f"atom_modify sort 20 0.0\nrun {steps}\natom_modify sort 1000 0.0\n"
+
+
 def dump_positions(name, every):
     return (f"dump pos all custom {every} {name} id x y z vx vy vz omegax omegay omegaz\n"
             "dump_modify pos sort id format float %.17g\n")

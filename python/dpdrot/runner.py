@@ -80,6 +80,11 @@ def run_deck(deck: str | Path, cwd: str | Path, nprocs: int = 1, variables: dict
     return proc
 
 
+def loop_times(text: str) -> list[float]:
+    """LAMMPS's "Loop time" of every run in a log or screen output, in order."""
+    return [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+) on", text)]
+
+
 def parse_thermo(text: str) -> list[dict[str, np.ndarray]]:
     """Thermo blocks of a LAMMPS log or screen output, one dict per run."""
     runs = []
