@@ -26,9 +26,14 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
   // particles closer than this have no direction: DPD lets them pass through
   constexpr double RSQ_MIN = 1.0e-20;
 
-  const double *const *const x = atom->x;
-  const double *const *const v = atom->v;
-  const double *const *const omega = atom->omega;
+  // LAMMPS's per-atom 3-vectors are contiguous rows: index them directly (as the OPT and
+  // OPENMP styles do) instead of through the row-pointer tables, one load fewer per access
+  auto rows = [](auto **a) { return a ? a[0] : nullptr; };
+  const double *const x = rows(atom->x);
+  const double *const v = rows(atom->v);
+  const double *const omega = rows(atom->omega);
+  double *const fj_rows = rows(f);
+  double *const tj_rows = rows(torque);
   const double *const radius = atom->radius;
   const int *const type = atom->type;
   const tagint *const tag = atom->tag;
@@ -51,7 +56,8 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
 
   for (int ii = iifrom; ii < iito; ++ii) {
     const int i = ilist[ii];
-    const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
+    const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+    const double vi0 = v[3 * i], vi1 = v[3 * i + 1], vi2 = v[3 * i + 2];
     const int itype = type[i];
     const double radi = radius[i];
     const tagint tagi = tag[i];
@@ -71,7 +77,7 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
       for (int jj = chunk; jj < chunk_end; ++jj) {
         const int jraw = jlist[jj];
         const int j = jraw & NEIGHMASK;
-        const double dx = xi0 - x[j][0], dy = xi1 - x[j][1], dz = xi2 - x[j][2];
+        const double dx = xi0 - x[3 * j], dy = xi1 - x[3 * j + 1], dz = xi2 - x[3 * j + 2];
         const double rsq = dx * dx + dy * dy + dz * dz;
         near_j[in_range] = j;
         near_rsq[in_range] = rsq;
@@ -83,9 +89,9 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
       for (int n = 0; n < in_range; ++n) {
         const int j = near_j[n];
         ps.rsq = near_rsq[n];
-        ps.del[0] = xi0 - x[j][0];
-        ps.del[1] = xi1 - x[j][1];
-        ps.del[2] = xi2 - x[j][2];
+        ps.del[0] = xi0 - x[3 * j];
+        ps.del[1] = xi1 - x[3 * j + 1];
+        ps.del[2] = xi2 - x[3 * j + 2];
         const int jtype = type[j];
 
         const int kind = kind_row[jtype];
@@ -93,16 +99,16 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
         if (!DISSIPATIVE) {
           DPDRot::evaluate_conservative_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
         } else {
-          ps.dv[0] = v[i][0] - v[j][0];
-          ps.dv[1] = v[i][1] - v[j][1];
-          ps.dv[2] = v[i][2] - v[j][2];
+          ps.dv[0] = vi0 - v[3 * j];
+          ps.dv[1] = vi1 - v[3 * j + 1];
+          ps.dv[2] = vi2 - v[3 * j + 2];
           if (shear) {
-            ps.wi[0] = omega[i][0];
-            ps.wi[1] = omega[i][1];
-            ps.wi[2] = omega[i][2];
-            ps.wj[0] = omega[j][0];
-            ps.wj[1] = omega[j][1];
-            ps.wj[2] = omega[j][2];
+            ps.wi[0] = omega[3 * i];
+            ps.wi[1] = omega[3 * i + 1];
+            ps.wi[2] = omega[3 * i + 2];
+            ps.wj[0] = omega[3 * j];
+            ps.wj[1] = omega[3 * j + 1];
+            ps.wj[2] = omega[3 * j + 2];
             ps.lam_ij = DPDRot::lambda_weight(radi, radius[j]);
             ps.lam_ji = 1.0 - ps.lam_ij;
             noise.draw<NOISE, true>(step, tagi, tag[j], ps.xi_par, ps.xi);
@@ -121,13 +127,13 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
           ti2 += res.ti[2];
         }
         if (NEWTON_PAIR || j < nlocal) {
-          f[j][0] -= res.f[0];
-          f[j][1] -= res.f[1];
-          f[j][2] -= res.f[2];
+          fj_rows[3 * j] -= res.f[0];
+          fj_rows[3 * j + 1] -= res.f[1];
+          fj_rows[3 * j + 2] -= res.f[2];
           if (shear) {
-            torque[j][0] += res.tj[0];
-            torque[j][1] += res.tj[1];
-            torque[j][2] += res.tj[2];
+            tj_rows[3 * j] += res.tj[0];
+            tj_rows[3 * j + 1] += res.tj[1];
+            tj_rows[3 * j + 2] += res.tj[2];
           }
         }
         if (EVFLAG)
