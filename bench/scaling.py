@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Scaling benchmarks: fused dpd/rot ... exp b against hybrid/overlay dpd/rot + exp/colloid
 on a phi = 0.3 suspension; cost per atom-step from 3k to 400k atoms; 2 MPI ranks and
-2 OpenMP threads against 1. Contenders alternate (A B A B ...) and medians are reported;
-fused and overlay alternate within one LAMMPS process.
+2 OpenMP threads against 1. Contenders alternate (A B A B ...) and medians are reported.
+Fused and overlay, the sizes and styles, and the OpenMP thread counts alternate within one
+LAMMPS process, so that the machine's state of the moment is shared; MPI rank counts need
+a process each and alternate in adjacent pairs.
 
   /usr/bin/python3 bench/scaling.py [--repeats 3] [--out DIR]"""
 
@@ -40,7 +42,9 @@ STOCK_PAIR = "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5\n"
 
 
 def solvent(plugin, L, steps, pair=SOLVENT_PAIR):
-    return (solvent_box(plugin, L=L, seed=8191) + pair
+    """solvent box, L on a side or L = (Lx, Ly, Lz)"""
+    dims = L if isinstance(L, tuple) else None
+    return (solvent_box(plugin, L=0.0 if dims else L, dims=dims, seed=8191) + pair
             + f"fix 1 all nve/sphere\ntimestep 0.005\nthermo {steps}\n"
             + sorted_startup(100) + f"run {steps}\n")
 
@@ -79,47 +83,47 @@ def loop_time(text):
     return loop_times(text)[-1]
 
 
-def natoms(text):
-    return int(re.findall(r"for \d+ steps with (\d+) atoms", text)[-1])
-
-
-def pair_time(text):
-    """the Pair line of the last run's timing breakdown (average over ranks)"""
-    return float(re.findall(r"^Pair\s+\|\s+\S+\s+\|\s+(\S+)", text, re.M)[-1])
-
-
-def builds(text):
-    return int(re.findall(r"Neighbor list builds = (\d+)", text)[-1])
-
-
-def timed(build, deck, out, **kw):
-    proc = run_deck(deck, out, **kw)
-    return loop_time(proc.stdout), natoms(proc.stdout), pair_time(proc.stdout), builds(proc.stdout)
-
-
-def alternate(build, contenders, repeats, out, details=None):
-    """median loop times and the sizes; with details (a dict), also the median pair
-    times and neighbor-list builds of each contender"""
-    times = {k: [] for k in contenders}
-    pairs = {k: [] for k in contenders}
-    nbuild = {k: [] for k in contenders}
-    sizes = {}
-    for rep in range(repeats):
-        for name, (deck, kw) in contenders.items():
-            t, n, tp, nb = timed(build, deck, out / f"{rep}_{re.sub(r'[^a-z0-9]+', '_', name)}", **kw)
-            times[name].append(t)
-            pairs[name].append(tp)
-            nbuild[name].append(nb)
-            sizes[name] = n
-    if details is not None:
-        details.update({k: (float(np.median(pairs[k])), int(np.median(nbuild[k]))) for k in contenders})
-    return {k: float(np.median(v)) for k, v in times.items()}, sizes
+def in_one_process(build, systems, contenders, rounds, out, args=None):
+    """Alternate contenders within one LAMMPS process. systems maps a name to a solvent
+    box size L; each is built, sorted and saved once. contenders maps a name to
+    (system, commands before read_restart, pair style, steps); each round reads the
+    system back (clear, read_restart) and runs every contender in turn, so all of them
+    share the machine's state of the moment. Returns, per contender, the lists over the
+    rounds of loop time, pair time and neighbor-list builds, and the atom counts."""
+    out.mkdir(parents=True, exist_ok=True)
+    text = ""
+    for name, L in systems.items():
+        text += (solvent(build.plugin, L, 0).replace("run 0\n", "")
+                 + f"write_restart {out / f'{name}.restart'}\nclear\n")
+    settings = ("comm_modify vel yes\nneighbor 0.3 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix 1 all nve/sphere\ntimestep 0.005\n")
+    order = [c for _ in range(rounds) for c in contenders]
+    for c in order:
+        system, before, pair, steps = contenders[c]
+        # clear unloads plugins, so each block loads it again
+        text += (f"{before}plugin load {build.plugin}\nread_restart {out / f'{system}.restart'}\n"
+                 f"{pair}{settings}thermo {steps}\nrun {steps}\nclear\n")
+    screen = run_deck(text, out, args=args, timeout=3600).stdout
+    skip = len(systems)       # the start-up runs
+    loops = loop_times(screen)[skip:]
+    pairs = [float(t) for t in re.findall(r"^Pair\s+\|\s+\S+\s+\|\s+(\S+)", screen, re.M)][skip:]
+    counts = [int(c) for c in re.findall(r"for \d+ steps with (\d+) atoms", screen)][skip:]
+    blds = [int(b) for b in re.findall(r"Neighbor list builds = (\d+)", screen)][skip:]
+    res = {c: {"loop": [], "pair": [], "builds": []} for c in contenders}
+    natoms = {}
+    for c, t, tp, nat, nb in zip(order, loops, pairs, counts, blds):
+        res[c]["loop"].append(t)
+        res[c]["pair"].append(tp)
+        res[c]["builds"].append(nb)
+        natoms[c] = nat
+    return {c: {k: np.array(v) for k, v in r.items()} for c, r in res.items()}, natoms
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--only", choices=("fused", "size", "parallel"), help="one part only")
+    ap.add_argument("--only", choices=("fused", "size", "shape", "parallel"),
+                    help="one part only (shape runs only when asked for)")
     ap.add_argument("--out", default=str(REPO / "build/bench/scaling"))
     args = ap.parse_args()
     build = Build.find()
@@ -145,37 +149,76 @@ def main():
                      f"quartiles {np.percentile(ratio, 25):.2f}, {np.percentile(ratio, 75):.2f})")
         print(lines[-1], flush=True)
 
-    # the same number of atom-steps (8e6) at every size, after 100 steps of start-up
+    # every size and both styles in one LAMMPS process: each size is built and sorted
+    # once and saved; each round reads every size back (clear, read_restart) and runs it
+    # with each style, so all contenders share the machine's state of the moment. The
+    # same number of atom-steps (8e6) at every size; medians over the rounds. The
+    # machine's speed drifts within seconds, so short blocks and many rounds.
     sizes = {"3k": 10.0, "24k": 20.0, "100k": 32.2, "400k": 51.1}
     steps = {"3k": 2700, "24k": 330, "100k": 80, "400k": 20}
-    per, n = {}, {}
-    pair_per = {}
-    for style, pair in (("dpd/rot", SOLVENT_PAIR), ("stock dpd", STOCK_PAIR)) if want("size") else ():
-        details = {}
-        med, n = alternate(build, {k: (solvent(build.plugin, L, steps[k], pair), {})
-                                   for k, L in sizes.items()}, args.repeats,
-                           out / f"size_{style.replace(' ', '_').replace('/', '_')}", details)
-        per[style] = {k: med[k] / (n[k] * steps[k]) * 1e9 for k in sizes}
-        pair_per[style] = {k: details[k][0] / (n[k] * steps[k]) * 1e9 for k in sizes}
-        base, pbase = per[style]["3k"], pair_per[style]["3k"]
-        lines.append(f"cost per atom-step ({style}): " + ", ".join(
-            f"{k} ({n[k]} atoms) {per[style][k]:.0f} ns ({per[style][k] / base:.2f})" for k in sizes))
-        lines.append(f"  pair style alone ({style}): " + ", ".join(
-            f"{k} {pair_per[style][k]:.0f} ns ({pair_per[style][k] / pbase:.2f})" for k in sizes))
-        lines.append(f"  neighbor-list builds per 100 steps ({style}): " + ", ".join(
-            f"{k} {100 * details[k][1] / steps[k]:.1f}" for k in sizes))
-        print("\n".join(lines[-3:]), flush=True)
+    styles = {"dpd/rot": SOLVENT_PAIR, "stock dpd": STOCK_PAIR}
+    per, pair_per, n = {}, {}, {}
+    if want("size"):
+        rounds = 2 * args.repeats + 1
+        res, counts = in_one_process(
+            build, sizes, {(st, k): (k, "", pair, steps[k]) for k in sizes
+                           for st, pair in styles.items()}, rounds, out / "size")
+        for st in styles:
+            n = {k: counts[st, k] for k in sizes}
+            work = {k: n[k] * steps[k] for k in sizes}
+            per[st] = {k: float(np.median(res[st, k]["loop"])) / work[k] * 1e9 for k in sizes}
+            pair_per[st] = {k: float(np.median(res[st, k]["pair"])) / work[k] * 1e9 for k in sizes}
+            # the ratio to 3k within each round, then the median over the rounds
+            rel = {k: float(np.median(res[st, k]["loop"] / res[st, "3k"]["loop"]
+                                      * work["3k"] / work[k])) for k in sizes}
+            prel = {k: float(np.median(res[st, k]["pair"] / res[st, "3k"]["pair"]
+                                       * work["3k"] / work[k])) for k in sizes}
+            lines.append(f"cost per atom-step ({st}; {rounds} rounds in one process): " + ", ".join(
+                f"{k} ({n[k]} atoms) {per[st][k]:.0f} ns ({rel[k]:.2f})" for k in sizes))
+            lines.append(f"  pair style alone ({st}): " + ", ".join(
+                f"{k} {pair_per[st][k]:.0f} ns ({prel[k]:.2f})" for k in sizes))
+            lines.append(f"  neighbor-list builds per 100 steps ({st}): " + ", ".join(
+                f"{k} {100 * np.median(res[st, k]['builds']) / steps[k]:.1f}" for k in sizes))
+            print("\n".join(lines[-3:]), flush=True)
 
-    deck = solvent(build.plugin, 22.0, 300)
-    med, _ = {}, None
+    # the same 400k atoms in boxes of different cross-section: LAMMPS sorts atoms by bin
+    # with z slowest, so a half-list neighbor lies up to ~3 bin planes (x-y cross-sections)
+    # ahead in memory, and the cross-section sets how much of that window stays in cache
+    if args.only == "shape":
+        shapes = {"cube": (51.1, 51.1, 51.1), "rod": (25.55, 25.55, 204.4),
+                  "slab": (102.2, 102.2, 12.775)}
+        rounds = 2 * args.repeats + 1
+        res, counts = in_one_process(
+            build, shapes, {(st, k): (k, "", pair, 20) for k in shapes
+                            for st, pair in styles.items()}, rounds, out / "shape")
+        for st in styles:
+            rel = {k: res[st, k]["pair"] / res[st, "cube"]["pair"] for k in shapes}
+            lines.append(f"400k atoms, pair style alone ({st}; {rounds} rounds), time relative "
+                         "to the cube: " + ", ".join(
+                             f"{k} {'x'.join(f'{d:g}' for d in shapes[k])} "
+                             f"{np.median(rel[k]):.3f} (quartiles {np.percentile(rel[k], 25):.3f}, "
+                             f"{np.percentile(rel[k], 75):.3f})" for k in shapes))
+            print(lines[-1], flush=True)
+
     if want("parallel"):
-        med, _ = alternate(
-            build, {"1 rank": (deck, {}), "2 ranks": (deck, {"nprocs": 2}),
-                    "1 thread omp": (deck, {"args": ["-sf", "omp", "-pk", "omp", "1"]}),
-                    "2 threads omp": (deck, {"args": ["-sf", "omp", "-pk", "omp", "2"]})},
-            args.repeats, out / "parallel")
-        lines.append(f"32k atoms: 2 MPI ranks {med['1 rank'] / med['2 ranks']:.2f}x faster than 1; "
-                     f"2 OpenMP threads {med['1 thread omp'] / med['2 threads omp']:.2f}x faster than 1")
+        # OpenMP: 1 and 2 threads alternate within one process (package omp before each
+        # read_restart); MPI: the rank count needs a new process, so 1 and 2 ranks run in
+        # adjacent pairs and the median of the pairs' ratios is reported
+        rounds = 2 * args.repeats + 1
+        omp, _ = in_one_process(
+            build, {"32k": 22.0}, {f"{t} omp": ("32k", f"package omp {t}\n", SOLVENT_PAIR, 300)
+                                   for t in (1, 2)}, rounds, out / "parallel_omp", ["-sf", "omp"])
+        omp_ratio = omp["1 omp"]["loop"] / omp["2 omp"]["loop"]
+        omp_pair = omp["1 omp"]["pair"] / omp["2 omp"]["pair"]
+        deck = solvent(build.plugin, 22.0, 300)
+        mpi = np.array([[loop_time(run_deck(deck, out / f"parallel_mpi/{rep}_{p}", nprocs=p).stdout)
+                         for p in (1, 2)] for rep in range(rounds)])
+        mpi_ratio = mpi[:, 0] / mpi[:, 1]
+        q = lambda r: f"quartiles {np.percentile(r, 25):.2f}, {np.percentile(r, 75):.2f}"
+        lines.append(f"32k atoms, dpd/rot, {rounds} rounds: 2 MPI ranks {np.median(mpi_ratio):.2f}x "
+                     f"faster than 1 ({q(mpi_ratio)}); 2 OpenMP threads {np.median(omp_ratio):.2f}x "
+                     f"faster than 1 ({q(omp_ratio)}; pair style alone {np.median(omp_pair):.2f}x)")
+        print(lines[-1], flush=True)
 
     out.mkdir(parents=True, exist_ok=True)
     (out / f"scaling{'_' + args.only if args.only else ''}.txt").write_text("\n".join(lines) + "\n")

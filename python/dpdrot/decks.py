@@ -8,16 +8,18 @@ comm_modify vel yes
 
 
 def solvent_box(plugin, L=6.0, nsol=None, seed=12345, radius=0.27, boundary="p p p",
-                ntypes=1, extra_create="", velocities=True, shear_rate=None):
-    """A periodic box of solvent at density 3 (radius 0.27, mass 1). With shear_rate the
-    box is triclinic (for fix deform) and the velocities start in the frame that
-    compute temp/deform measures from, u_x = rate (y - ylo)."""
-    nsol = int(round(3 * L**3)) if nsol is None else nsol
-    region = (f"prism 0 {L} 0 {L} 0 {L} 0 0 0" if shear_rate is not None
-              else f"block 0 {L} 0 {L} 0 {L}")
+                ntypes=1, extra_create="", velocities=True, shear_rate=None, dims=None):
+    """A periodic box of solvent at density 3 (radius 0.27, mass 1), L on a side or
+    dims = (Lx, Ly, Lz). With shear_rate the box is triclinic (for fix deform) and the
+    velocities start in the frame that compute temp/deform measures from,
+    u_x = rate (y - ylo)."""
+    lx, ly, lz = dims if dims is not None else (L, L, L)
+    nsol = int(round(3 * lx * ly * lz)) if nsol is None else nsol
+    region = (f"prism 0 {lx} 0 {ly} 0 {lz} 0 0 0" if shear_rate is not None
+              else f"block 0 {lx} 0 {ly} 0 {lz}")
     vel = "velocity all create 1.0 4928 loop geom\n" if velocities else ""
     if velocities and shear_rate is not None:
-        vel += f"velocity all ramp vx 0 {shear_rate * L} y 0 {L} sum yes\n"
+        vel += f"velocity all ramp vx 0 {shear_rate * ly} y 0 {ly} sum yes\n"
     return HEADER.format(plugin=plugin) + f"""boundary {boundary}
 region box {region}
 create_box {ntypes} box
