@@ -43,8 +43,8 @@ STOCK_PAIR = "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5\n"
 
 def solvent(plugin, L, steps, pair=SOLVENT_PAIR):
     """solvent box, L on a side or L = (Lx, Ly, Lz)"""
-    dims = L if isinstance(L, tuple) else None
-    return (solvent_box(plugin, L=0.0 if dims else L, dims=dims, seed=8191) + pair
+    dims = L if isinstance(L, tuple) else (L, L, L)
+    return (solvent_box(plugin, dims=dims, seed=8191) + pair
             + f"fix 1 all nve/sphere\ntimestep 0.005\nthermo {steps}\n"
             + sorted_startup(100) + f"run {steps}\n")
 
@@ -77,6 +77,12 @@ thermo {steps}
 run 100
 run {steps}
 """
+
+
+def spread(r, fmt=".2f"):
+    """median of per-round ratios with their quartiles"""
+    return (f"{np.median(r):{fmt}} (quartiles {np.percentile(r, 25):{fmt}}, "
+            f"{np.percentile(r, 75):{fmt}})")
 
 
 def loop_time(text):
@@ -145,8 +151,7 @@ def main():
         ratio = t_over / t_fused
         lines.append(f"fused dpd/rot exp b vs hybrid/overlay, phi = 0.3, L = 12, {name}: "
                      f"{np.median(t_fused):.2f} s vs {np.median(t_over):.2f} s per {steps} steps -> "
-                     f"{np.median(ratio):.2f}x faster (median of {rounds} rounds in one process; "
-                     f"quartiles {np.percentile(ratio, 25):.2f}, {np.percentile(ratio, 75):.2f})")
+                     f"{spread(ratio)}x faster, median of {rounds} rounds in one process")
         print(lines[-1], flush=True)
 
     # every size and both styles in one LAMMPS process: each size is built and sorted
@@ -195,9 +200,8 @@ def main():
             rel = {k: res[st, k]["pair"] / res[st, "cube"]["pair"] for k in shapes}
             lines.append(f"400k atoms, pair style alone ({st}; {rounds} rounds), time relative "
                          "to the cube: " + ", ".join(
-                             f"{k} {'x'.join(f'{d:g}' for d in shapes[k])} "
-                             f"{np.median(rel[k]):.3f} (quartiles {np.percentile(rel[k], 25):.3f}, "
-                             f"{np.percentile(rel[k], 75):.3f})" for k in shapes))
+                             f"{k} {'x'.join(f'{d:g}' for d in shapes[k])} {spread(rel[k], '.3f')}"
+                             for k in shapes))
             print(lines[-1], flush=True)
 
     if want("parallel"):
@@ -214,10 +218,9 @@ def main():
         mpi = np.array([[loop_time(run_deck(deck, out / f"parallel_mpi/{rep}_{p}", nprocs=p).stdout)
                          for p in (1, 2)] for rep in range(rounds)])
         mpi_ratio = mpi[:, 0] / mpi[:, 1]
-        q = lambda r: f"quartiles {np.percentile(r, 25):.2f}, {np.percentile(r, 75):.2f}"
-        lines.append(f"32k atoms, dpd/rot, {rounds} rounds: 2 MPI ranks {np.median(mpi_ratio):.2f}x "
-                     f"faster than 1 ({q(mpi_ratio)}); 2 OpenMP threads {np.median(omp_ratio):.2f}x "
-                     f"faster than 1 ({q(omp_ratio)}; pair style alone {np.median(omp_pair):.2f}x)")
+        lines.append(f"32k atoms, dpd/rot, {rounds} rounds: 2 MPI ranks {spread(mpi_ratio)}x "
+                     f"faster than 1; 2 OpenMP threads {spread(omp_ratio)}x faster than 1 "
+                     f"(pair style alone {np.median(omp_pair):.2f}x)")
         print(lines[-1], flush=True)
 
     out.mkdir(parents=True, exist_ok=True)

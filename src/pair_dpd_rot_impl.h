@@ -67,6 +67,11 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
     const DPDRot::PairCoeffs *const coeff_row = &coeffs[itype * ntp1];
     const double *const cutsq_row = &cutsq_flat[itype * ntp1];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0, ti0 = 0.0, ti1 = 0.0, ti2 = 0.0;
+    if (DISSIPATIVE) {    // i's spin, for its shear pairs (the kernel does not write ps)
+      ps.wi[0] = omega[3 * i];
+      ps.wi[1] = omega[3 * i + 1];
+      ps.wi[2] = omega[3 * i + 2];
+    }
 
     // the neighbors in range are gathered first, without branches, in chunks: about
     // half the list lies in the skin shell, at random, and a branch there would
@@ -103,9 +108,6 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
           ps.dv[1] = vi1 - v[3 * j + 1];
           ps.dv[2] = vi2 - v[3 * j + 2];
           if (shear) {
-            ps.wi[0] = omega[3 * i];
-            ps.wi[1] = omega[3 * i + 1];
-            ps.wi[2] = omega[3 * i + 2];
             ps.wj[0] = omega[3 * j];
             ps.wj[1] = omega[3 * j + 1];
             ps.wj[2] = omega[3 * j + 2];
