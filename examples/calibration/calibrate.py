@@ -2,24 +2,31 @@
 """Calibration and hydrodynamic validation of the colloid model.
 
   /usr/bin/python3 examples/calibration/calibrate.py [quick|full] [nprocs] [out_dir]
+                                                    [integrator] [dt]
 
-Measures, for the parameter set potentials/suspension.lmp:
+Measures, for the parameter set potentials/suspension.lmp, with the colloid runs at the
+given integrator and step (default: the production step of the set, dt_production with
+fix shardlow/rot; "mvv 0.0002" repeats the original calibration):
   1. the solvent viscosity eta_s by reverse Poiseuille flow (velocity profile) and by
-     Lees-Edwards shear (-P_xy / rate), at the suspension time step;
-  2. the rotational friction of one colloid held turning at Omega (in.torque), for a
-     scan of the colloid-solvent cutoff rc_cs, giving R_rot from 8 pi eta_s R^3;
+     Lees-Edwards shear (-P_xy / rate), at the solvent step of the mode;
+  2. the rotational friction of one colloid turning at Omega (in.torque), for a scan of
+     the colloid-solvent cutoff rc_cs, giving R_rot from 8 pi eta_s R^3;
   3. the translational friction of one colloid dragged at speed U (in.drag) for the same
      scan, giving R_drag from 6 pi eta_s R U with Hasimoto's periodic-box factor;
   4. the torque with gammaS = 0 (suspension_standard.lmp), which must vanish;
-  5. the colloid self-diffusion D0 in a dilute suspension (in.diffusion), corrected to
-     an unbounded fluid (Yeh-Hummer, plus the O(phi) hindrance), and R_SE = kT/(6 pi eta_s D0);
-  6. time-step stability: a phi = 0.3 suspension at dt = 0.0002-0.0005, its four
+  5. free colloids in a dilute suspension (in.diffusion): D0 from the velocity
+     autocorrelation (Yeh-Hummer and O(phi) hindrance corrections), R_SE = kT/(6 pi eta_s
+     D0), and the rotational friction from the spin autocorrelation;
+  6. time-step stability: a phi = 0.3 suspension at steps around the chosen one, its four
      temperatures or the error that stopped it.
+Force and torque on a driven colloid come from the momentum change of a heavy colloid
+(dpdrot.friction), so they include the impulses of fix shardlow/rot.
 The rc_cs that gives R_drag = 0.98 is interpolated from the scan (R_drag is the
 translational Stokes radius, the quantity R_SE measures through Einstein's relation).
 Writes calibration.csv and calibration.png into out_dir and prints the comparison.
 Quick mode: the set's rc_cs only and short runs (a smoke test of every stage, about two
-minutes on 2 cores); full mode: the scan and the long runs (about 40 minutes).
+minutes on 2 cores); full mode: the scan and the long runs. The single-colloid runners
+(drag, torque, free_colloids) are shared with step_study.py.
 """
 
 from __future__ import annotations
@@ -34,10 +41,13 @@ sys.path.insert(0, str(REPO / "python"))
 
 import matplotlib  # noqa: E402
 
-from dpdrot import Build, block_average, diffusion_coefficient, msd_multi_origin  # noqa: E402
-from dpdrot import LammpsError, parse_thermo, read_dump_frames, run_deck  # noqa: E402
+from dpdrot import Build, LammpsError, block_average, parse_thermo, run_deck  # noqa: E402
+from dpdrot import read_dump_frames  # noqa: E402
+from dpdrot.friction import (colloid_inertia, driven_friction, green_kubo,  # noqa: E402
+                             rotational_friction_gk, translational_friction_gk)
 from dpdrot.hydro import (drag_radius, hasimoto_factor, stokes_einstein_radius,  # noqa: E402
-                          torque_radius, unbounded_diffusion)
+                          torque_radius)
+from dpdrot.params import ETA_S, R_COLLOID, value  # noqa: E402
 from dpdrot.runner import read_ave_time  # noqa: E402
 from dpdrot.solvent import lees_edwards_run, rpf  # noqa: E402
 
@@ -45,39 +55,89 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
-R_TARGET = 0.98
-DT = 0.0002                      # the suspension time step of every figure deck
-BOX = 8.0                        # side of the one-colloid boxes (torque, drag)
-DILUTE_HINDRANCE = 2.10          # long-time self-diffusion D = D0 (1 - 2.10 phi) (Batchelor)
+BOX = 8.0                 # side of the one-colloid boxes (torque, drag)
+SAMPLE = 0.1              # time between momentum samples of a driven colloid
+GK_SAMPLE = 0.01          # time between frames of the free colloids (the spin first decays in 0.03)
+WINDOW_TRANSLATION = 15.0  # beyond the box's slowest shear mode, 1 / (nu (2 pi / L)^2) = 1.4
+WINDOW_ROTATION = 2.0    # the colloid turns with its bound solvent shell: a slow spin mode (0.3)
+PRODUCTION = ("shardlow", value("dt_production"))
 
 MODES = {
-    # rc_cs scan; run lengths in steps (dt = 0.0002); solvent-viscosity run in time units
-    "quick": dict(rc_scan=None, torque_steps=30000, drag_steps=50000, drag_speeds=(0.6,),
-                  diff_L=10, diff_phi=0.03, diff_steps=10000, solvent_time=20, solvent_L=8,
-                  solvent_dt=0.005, stab_dts=(0.0002, 0.0005), stab_time=1.0),
-    "full": dict(rc_scan=(1.28, 1.33, 1.38), torque_steps=100000, drag_steps=300000,
-                 drag_speeds=(0.6,), diff_L=12, diff_phi=0.02, diff_steps=500000,
-                 solvent_time=100, solvent_L=10, solvent_dt=0.001,
-                 stab_dts=(0.0002, 0.0003, 0.0004, 0.0005), stab_time=5.0),
+    # rc_cs scan; run lengths in time units (the driven error sqrt(2 kT zeta / T) / (zeta U)
+    # does not depend on the step); solvent runs at their own step
+    "quick": dict(rc_scan=None, torque_time=20, drag_time=40, drag_speed=0.3, gk_L=8,
+                  gk_phi=0.03, gk_time=200, solvent_time=20, solvent_L=8, solvent_dt=0.005,
+                  stab_time=1.0),
+    "full": dict(rc_scan=(1.28, 1.33, 1.38), torque_time=60, drag_time=160, drag_speed=0.3,
+                 gk_L=8, gk_phi=0.03, gk_time=1800, solvent_time=100, solvent_L=10,
+                 solvent_dt=0.001, stab_time=5.0),
 }
+STABILITY_STEPS = {"mvv": (0.0002, 0.0003, 0.0004, 0.0005),
+                   "shardlow": (0.005, 0.01, 0.02)}
 
 
-def set_rc_cs():
-    for line in (REPO / "potentials/suspension.lmp").read_text().splitlines():
-        parts = line.split()
-        if parts[:2] == ["variable", "rc_cs"]:
-            return float(parts[3])
-    raise RuntimeError("potentials/suspension.lmp defines no rc_cs")
-
-
-def run(deck, out, nprocs, **variables):
+def run(deck, path, nprocs=1, **variables):
+    """Run a deck unless the same deck with the same variables has finished in path (an
+    interrupted study resumes); returns the folder."""
     variables = {"potentials": REPO / "potentials", "examples": REPO / "examples", **variables}
-    return run_deck(HERE / deck, out, nprocs=nprocs, variables=variables, timeout=4 * 3600)
+    marker, signature = path / "done", f"{deck} {sorted(variables.items())}\n"
+    if marker.exists() and marker.read_text() == signature:
+        return path
+    run_deck(HERE / deck, path, nprocs=nprocs, variables=variables, timeout=6 * 3600)
+    marker.write_text(signature)
+    return path
 
 
-def mean_series(path, nblocks=5):
-    _, data = read_ave_time(path)
-    return block_average(data[:, 1], nblocks=nblocks)
+def colloid_mass(path):
+    """The (heavy) colloid mass the deck printed."""
+    for line in (path / "log.lammps").read_text().splitlines():
+        if line.startswith("colloid mass"):
+            return float(line.split()[2])
+    raise RuntimeError(f"{path}/log.lammps prints no colloid mass")
+
+
+def with_rc(variables, rc):
+    return variables if rc is None else dict(variables, rc_cs=rc)
+
+
+def drag(path, integrator, dt, U, time, set_file="suspension.lmp", rc=None, nprocs=1):
+    """Translational friction -F/U of a colloid dragged at U (BlockStats, box BOX)."""
+    run("in.drag", path, nprocs, **with_rc(dict(L=BOX, U=U, dt=dt, integrator=integrator,
+                                                 time=time, sample=SAMPLE, set=set_file), rc))
+    _, data = read_ave_time(path / "velocity.dat")
+    return driven_friction(data[:, 1], SAMPLE, colloid_mass(path), U)
+
+
+def torque(path, integrator, dt, omega, time, set_file="suspension.lmp", rc=None, nprocs=1):
+    """Rotational friction -T/Omega of a colloid turning at Omega (BlockStats)."""
+    run("in.torque", path, nprocs, **with_rc(dict(L=BOX, Omega=omega, dt=dt,
+                                                   integrator=integrator, time=time,
+                                                   sample=SAMPLE, set=set_file), rc))
+    _, data = read_ave_time(path / "spin.dat")
+    return driven_friction(data[:, 1], SAMPLE, colloid_inertia(colloid_mass(path), R_COLLOID),
+                           omega)
+
+
+def free_colloids(path, integrator, dt, time, set_file="suspension.lmp", eta=ETA_S, L=BOX,
+                  phi=0.03, nprocs=1):
+    """Green-Kubo frictions of free colloids: (translational, rotational) BlockStats of the
+    unbounded single-sphere values, the periodic-box D, and (t, MSD) for the plot."""
+    sample = max(GK_SAMPLE, dt)
+    run("in.diffusion", path, nprocs, L=L, phi=phi, dt=dt, integrator=integrator, time=time,
+        sample=sample, set=set_file)
+    # velocities and spins averaged over each frame interval: their correlation sums to the
+    # Green-Kubo integral exactly, where instantaneous samples every 0.01 would miss part of
+    # the first decay (the colloid against its bound solvent shell, faster than 0.01) and
+    # overestimate D and D_r by several per cent
+    frames = read_dump_frames(path / "colloids.dump",
+                              ["xu", "yu", "zu"] + [f"f_mean[{k}]" for k in range(1, 7)])
+    phi_actual = frames.shape[1] * 4 / 3 * np.pi * R_COLLOID**3 / L**3
+    d_box, _, _ = green_kubo(frames[:, :, 3:6], sample, WINDOW_TRANSLATION)
+    d_rot, _, _ = green_kubo(frames[:, :, 6:], sample, WINDOW_ROTATION)
+    lags = np.unique(np.geomspace(1, len(frames) // 3, 40).astype(int))
+    msd = [((frames[k:, :, :3] - frames[:-k, :, :3]) ** 2).sum(axis=2).mean() for k in lags]
+    return (translational_friction_gk(d_box, eta, L, phi_actual),
+            rotational_friction_gk(d_rot, phi_actual), d_box, (lags * sample, np.array(msd)))
 
 
 def solvent_viscosity(build, out, m, nprocs):
@@ -91,40 +151,17 @@ def solvent_viscosity(build, out, m, nprocs):
     return eta_rpf, se_rpf, eta_le, se_le
 
 
-def torque(out, m, nprocs, rc, omega=1.0, set_file="suspension.lmp"):
-    run("in.torque", out, nprocs, L=BOX, rc_cs=rc, Omega=omega, nrun=m["torque_steps"], set=set_file)
-    return mean_series(out / "torque.dat")
-
-
-def drag(out, m, nprocs, rc, speed):
-    run("in.drag", out, nprocs, L=BOX, rc_cs=rc, U=speed, nrun=m["drag_steps"])
-    return mean_series(out / "force.dat")
-
-
-def diffusion(out, m, nprocs):
-    """(D measured in the periodic box, its standard error over colloids, phi, L)."""
-    L, phi = m["diff_L"], m["diff_phi"]
-    run("in.diffusion", out, nprocs, L=L, phi=phi, nrun=m["diff_steps"])
-    x = read_dump_frames(out / "colloids.dump", ["xu", "yu", "zu"])
-    frame_time = 500 * DT
-    max_lag = len(x) // 3
-    lags, msd = msd_multi_origin(x, max_lag)
-    t = lags * frame_time
-    per_colloid = np.array([diffusion_coefficient(t, msd[:, k], fit_from=t[-1] / 3)
-                            for k in range(msd.shape[1])])
-    n_col = msd.shape[1]
-    phi_actual = n_col * 4 / 3 * np.pi * R_TARGET**3 / L**3
-    return (per_colloid.mean(), per_colloid.std(ddof=1) / np.sqrt(n_col), phi_actual, L,
-            t, msd.mean(axis=1))
-
-
-def stability(out, m, nprocs):
+def stability(out, m, integrator, nprocs):
     """[(dt, {temperature: BlockStats} or the ERROR line)] for a phi = 0.3 suspension."""
     results = []
-    for dt in m["stab_dts"]:
+    for dt in STABILITY_STEPS[integrator]:
         try:
-            proc = run("in.diffusion", out / f"dt{dt}", nprocs, L=8, phi=0.3, dt=dt,
-                       equil=int(round(0.5 / dt)), nrun=int(round(m["stab_time"] / dt)))
+            proc = run_deck(HERE / "in.diffusion", out / f"stability_dt{dt}", nprocs=nprocs,
+                            variables=dict(potentials=REPO / "potentials",
+                                           examples=REPO / "examples", L=8, phi=0.3, dt=dt,
+                                           integrator=integrator, equil=0.5,
+                                           time=m["stab_time"], sample=m["stab_time"],
+                                           thermo_every=max(1, round(m["stab_time"] / dt / 50))))
         except LammpsError as err:
             results.append((dt, str(err)))
             continue
@@ -133,13 +170,19 @@ def stability(out, m, nprocs):
     return results
 
 
-def main(mode="quick", nprocs="2", out_dir=None):
+def ratio_row(name, rc, stats, reference):
+    return (name, rc, stats.mean / reference, stats.sem / reference)
+
+
+def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=None):
     m = MODES[mode]
     nprocs = int(nprocs)
+    dt = float(dt) if dt is not None else (PRODUCTION[1] if integrator == "shardlow" else 0.0002)
     out = Path(out_dir or REPO / f"build/examples/calibration-{mode}")
     out.mkdir(parents=True, exist_ok=True)
     build = Build.find()
-    rows = []
+    print(f"colloid runs: fix {integrator}/rot at dt = {dt}")
+    rows = [("dt", integrator, dt, "")]
 
     eta_rpf, se_rpf, eta_le, se_le = solvent_viscosity(build, out, m, nprocs)
     eta = eta_rpf
@@ -148,87 +191,86 @@ def main(mode="quick", nprocs="2", out_dir=None):
           f"difference {(eta_le - eta_rpf) / np.hypot(se_rpf, se_le):+.1f} SE")
     rows += [("eta_s_rpf", "", eta_rpf, se_rpf), ("eta_s_le", "", eta_le, se_le)]
 
-    rc_set = set_rc_cs()
-    scan = m["rc_scan"] or (rc_set,)
+    rc_set = value("rc_cs")
+    K = hasimoto_factor(R_COLLOID, BOX)
+    stokes_t, stokes_d = 8 * np.pi * eta * R_COLLOID**3, 6 * np.pi * eta * R_COLLOID * K
+    U = m["drag_speed"]
     radii = []
-    for rc in scan:
-        tq = torque(out / f"torque_rc{rc}", m, nprocs, rc)
-        r_rot = torque_radius(-tq.mean, eta)
-        r_rot_se = r_rot * tq.sem / abs(tq.mean) / 3
-        ratio_t = -tq.mean / (8 * np.pi * eta * R_TARGET**3)
-        print(f"rc_cs = {rc}: torque {tq}  -> R_rot {r_rot:.3f} +- {r_rot_se:.3f};"
-              f" torque / 8 pi eta (0.98)^3 Omega = {ratio_t:.3f} +- {ratio_t * tq.sem / abs(tq.mean):.3f}")
-        rows += [("R_rot", rc, r_rot, r_rot_se), ("torque_ratio", rc, ratio_t,
-                                                   ratio_t * tq.sem / abs(tq.mean))]
-        for U in m["drag_speeds"]:
-            f = drag(out / f"drag_rc{rc}_U{U}", m, nprocs, rc, U)
-            zeta, zeta_se = -f.mean / U, f.sem / U
-            r_drag = drag_radius(zeta, eta, box=BOX)
-            r_drag_se = r_drag * zeta_se / zeta        # K(R) makes this an upper bound
-            ratio_d = zeta / (6 * np.pi * eta * R_TARGET * hasimoto_factor(R_TARGET, BOX))
-            print(f"rc_cs = {rc}: drag at U = {U}: friction {zeta:.1f} +- {zeta_se:.1f} -> "
-                  f"R_drag {r_drag:.3f} +- {r_drag_se:.3f}; drag / 6 pi eta 0.98 U K = "
-                  f"{ratio_d:.3f} +- {ratio_d * zeta_se / zeta:.3f}")
-            rows += [("R_drag", rc, r_drag, r_drag_se),
-                     ("drag_ratio", rc, ratio_d, ratio_d * zeta_se / zeta)]
-            radii.append((rc, r_rot, r_rot_se, r_drag, r_drag_se))
+    for rc in m["rc_scan"] or (rc_set,):
+        zr = torque(out / f"torque_rc{rc}", integrator, dt, 1.0, m["torque_time"], rc=rc,
+                    nprocs=nprocs)
+        r_rot = torque_radius(zr.mean, eta)
+        r_rot_se = r_rot * zr.sem / zr.mean / 3
+        zd = drag(out / f"drag_rc{rc}_U{U}", integrator, dt, U, m["drag_time"], rc=rc,
+                  nprocs=nprocs)
+        r_drag = drag_radius(zd.mean, eta, box=BOX)
+        r_drag_se = r_drag * zd.sem / zd.mean        # K(R) makes this an upper bound
+        print(f"rc_cs = {rc}: rotational friction {zr} -> R_rot {r_rot:.3f} +- {r_rot_se:.3f},"
+              f" over 8 pi eta (0.98)^3 {zr.mean / stokes_t:.3f} +- {zr.sem / stokes_t:.3f};"
+              f" drag at U = {U}: friction {zd} -> R_drag {r_drag:.3f} +- {r_drag_se:.3f},"
+              f" over 6 pi eta 0.98 K {zd.mean / stokes_d:.3f} +- {zd.sem / stokes_d:.3f}")
+        rows += [("R_rot", rc, r_rot, r_rot_se), ratio_row("torque_ratio", rc, zr, stokes_t),
+                 ("R_drag", rc, r_drag, r_drag_se), ratio_row("drag_ratio", rc, zd, stokes_d)]
+        radii.append((rc, r_rot, r_rot_se, r_drag, r_drag_se))
 
-    std = torque(out / "torque_standard", dict(m, torque_steps=10000), nprocs, rc_set,
-                 set_file="suspension_standard.lmp")
-    print(f"standard DPD (gammaS = 0): torque on the turning colloid {std.mean:.3g}"
-          f" +- {std.sem:.2g} (no shear friction, no torque)")
+    std = torque(out / "torque_standard", integrator, dt, 1.0, 2.0,
+                 set_file="suspension_standard.lmp", nprocs=nprocs)
+    print(f"standard DPD (gammaS = 0): rotational friction of the turning colloid {std}"
+          " (no shear friction, no torque)")
     rows.append(("torque_standard", rc_set, std.mean, std.sem))
 
-    D, D_se, phi, L, t, msd = diffusion(out / "diffusion", m, nprocs)
-    D_corr = unbounded_diffusion(D, eta, L) / (1 - DILUTE_HINDRANCE * phi)
-    D_corr_se = D_se / (1 - DILUTE_HINDRANCE * phi)
-    r_se = stokes_einstein_radius(D_corr, eta)
-    r_se_err = r_se * np.hypot(D_corr_se / D_corr, se_rpf / eta)
-    print(f"colloid self-diffusion (phi = {phi:.3f}, L = {L}): D_box {D:.5f} +- {D_se:.5f};"
-          f" D0 (Yeh-Hummer, /(1 - 2.1 phi)) {D_corr:.5f} +- {D_corr_se:.5f};"
-          f" R_SE = kT / (6 pi eta_s D0) = {r_se:.3f} +- {r_se_err:.3f} (target {R_TARGET})")
-    rows += [("D_box", rc_set, D, D_se), ("D0", rc_set, D_corr, D_corr_se),
-             ("R_SE", rc_set, r_se, r_se_err)]
+    zt, zr, d_box, (t, msd) = free_colloids(out / "free_colloids", integrator, dt, m["gk_time"],
+                                            L=m["gk_L"], phi=m["gk_phi"], nprocs=nprocs)
+    r_se = stokes_einstein_radius(1 / zt.mean, eta)
+    r_se_err = r_se * np.hypot(zt.sem / zt.mean, se_rpf / eta)
+    print(f"free colloids (Green-Kubo, L = {m['gk_L']}): D_box {d_box}; D0 (Yeh-Hummer,"
+          f" hindrance) {1 / zt.mean:.5f}; R_SE = kT / (6 pi eta_s D0) = {r_se:.3f} +-"
+          f" {r_se_err:.3f} (target {R_COLLOID}); rotational friction over 8 pi eta (0.98)^3"
+          f" {zr.mean / stokes_t:.3f} +- {zr.sem / stokes_t:.3f}")
+    rows += [("D_box", rc_set, d_box.mean, d_box.sem),
+             ("D0", rc_set, 1 / zt.mean, zt.sem / zt.mean**2), ("R_SE", rc_set, r_se, r_se_err),
+             ratio_row("torque_ratio_gk", rc_set, zr, stokes_t)]
 
     names = dict(c_ts="solvent", c_rs="solvent spin", c_tc="colloid", c_rc="colloid spin")
-    for dt, res in stability(out, m, nprocs):
+    for step, res in stability(out, m, integrator, nprocs):
         if isinstance(res, str):
-            print(f"dt = {dt}: phi = 0.3 suspension stopped: {res}")
-            rows.append(("stable", dt, 0, ""))
+            print(f"dt = {step}: phi = 0.3 suspension stopped: {res}")
+            rows.append(("stable", step, 0, ""))
             continue
         # finite but far from kT = 1 is a blow-up too (a thermal explosion can stay finite)
         ok = all(abs(v.mean - 1) < 0.05 for v in res.values())
-        print(f"dt = {dt}: phi = 0.3 suspension kT " +
+        print(f"dt = {step}: phi = 0.3 suspension kT " +
               ", ".join(f"{names[k]} {v}" for k, v in res.items()) +
               ("" if ok else "  -> UNSTABLE (|kT - 1| > 5 %)"))
-        rows.append(("stable", dt, int(ok), ""))
-        rows += [(f"kT_{names[k].replace(' ', '_')}", dt, v.mean, v.sem) for k, v in res.items()]
+        rows.append(("stable", step, int(ok), ""))
+        rows += [(f"kT_{names[k].replace(' ', '_')}", step, v.mean, v.sem) for k, v in res.items()]
 
     radii = np.array(radii)
     if len(radii) > 1:
         slope, icpt = np.polyfit(radii[:, 0], radii[:, 3], 1, w=1 / radii[:, 4])
-        rc_pick = (R_TARGET - icpt) / slope
-        print(f"R_drag(rc_cs) = {icpt:.3f} + {slope:.3f} rc_cs: R_drag = {R_TARGET} at "
+        rc_pick = (R_COLLOID - icpt) / slope
+        print(f"R_drag(rc_cs) = {icpt:.3f} + {slope:.3f} rc_cs: R_drag = {R_COLLOID} at "
               f"rc_cs = {rc_pick:.3f} (the set uses {rc_set})")
-        rows.append(("rc_cs_for_R_0.98", "", rc_pick, ""))
+        rows.append(("rc_cs_for_R_target", "", rc_pick, ""))
 
     with open(out / "calibration.csv", "w") as fh:
-        fh.write("quantity,parameter,value,stderr\n")   # parameter: rc_cs, or dt for kT rows
+        # parameter: rc_cs, or dt for the stability rows, or the integrator for the dt row
+        fh.write("quantity,parameter,value,stderr\n")
         fh.writelines(f"{q},{rc},{v:.6g},{e if e == '' else f'{e:.3g}'}\n"
                       for q, rc, v, e in rows)
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6))
     ax1.errorbar(radii[:, 0], radii[:, 1], radii[:, 2], fmt="o-", label="R_rot (torque)")
     ax1.errorbar(radii[:, 0], radii[:, 3], radii[:, 4], fmt="s-", label="R_drag (Hasimoto)")
-    ax1.axhline(R_TARGET, color="k", ls=":", label="0.98")
+    ax1.axhline(R_COLLOID, color="k", ls=":", label=f"{R_COLLOID}")
     ax1.set_xlabel("rc_cs")
     ax1.set_ylabel("hydrodynamic radius")
     ax1.legend()
-    ax2.plot(t, msd, label=f"colloids, phi = {phi:.3f}")
-    ax2.plot(t, 6 * D * t, "--", label=f"6 D t, D = {D:.4f}")
+    ax2.loglog(t, msd, label=f"colloids, phi = {m['gk_phi']}")
+    ax2.loglog(t, 6 * d_box.mean * t, "--", label=f"6 D t, D (GK) = {d_box.mean:.4f}")
     ax2.set_xlabel("t")
     ax2.set_ylabel("MSD")
     ax2.legend()
-    fig.suptitle(f"Colloid calibration ({mode})")
+    fig.suptitle(f"Colloid calibration ({mode}, {integrator} dt = {dt})")
     fig.tight_layout()
     fig.savefig(out / "calibration.png", dpi=120)
     print(f"wrote {out / 'calibration.csv'} and {out / 'calibration.png'}")
