@@ -27,8 +27,6 @@
 
 #include "fix_shardlow_rot.h"
 
-#include "pair_dpd_rot.h"
-
 #include "dpdrot_box.h"
 
 #include "atom.h"
@@ -44,7 +42,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <tuple>
 #include <utility>
 
 using namespace LAMMPS_NS;
@@ -61,8 +58,9 @@ static inline void add_image_velocity(const double *h_rate, const int n0, const 
 }
 
 FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), inertia(0.4), pair(nullptr), list(nullptr), built_at(-1),
-    ghost_pairs(false), ncell{1, 1, 1}, ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
+    Fix(lmp, narg, arg), inertia(0.4), coeffs(), list(nullptr),
+    built_at(-1), ghost_pairs(false), canonical_by_array(true), ncell{1, 1, 1},
+    ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -91,11 +89,13 @@ int FixShardlowRot::setmask()
 
 void FixShardlowRot::init()
 {
-  pair = dynamic_cast<PairDPDRot *>(force->pair);
+  auto pair = dynamic_cast<PairDPDRot *>(force->pair);
   if (!pair || !utils::strmatch(force->pair_style, "^dpd/rot"))
     error->all(FLERR, "Fix shardlow/rot requires pair_style dpd/rot (not inside hybrid)");
-  if (!pair->conservative_only)
-    error->all(FLERR, "Fix shardlow/rot: pair dpd/rot is not in conservative-only mode");
+  // the pair style (initialised just before) keeps the conservative forces, this fix
+  // takes the friction and noise
+  pair->use_conservative_only();
+  coeffs = pair->view();
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Fix shardlow/rot requires ghost velocities: use comm_modify vel yes");
 
@@ -108,8 +108,7 @@ void FixShardlowRot::init()
                  ifix->id, ifix->style);
   }
 
-  noise = DPDRot::PairNoise(static_cast<uint32_t>(pair->noise_seed()),
-                            DPDRot::STREAM_PAIR_UPDATE);
+  noise = DPDRot::PairNoise(static_cast<uint32_t>(coeffs.seed), DPDRot::STREAM_PAIR_UPDATE);
   ghost_pairs = comm->nprocs > 1;
   // LAMMPS builds lists with ghost pairs only from standard bins
   if (ghost_pairs && neighbor->style != Neighbor::BIN)
@@ -192,45 +191,30 @@ void FixShardlowRot::check_setup()
 void FixShardlowRot::build_sweep()
 {
   check_setup();
-  const double *const *const x = atom->x;
-  const int *const type = atom->type;
-  const int *const mask = atom->mask;
+  index_atoms();
+  std::vector<size_t> order;    // of each pair: colour, then cell (then the two tags)
+  collect_pairs(order);
+  order_sweep(order);
+  built_at = neighbor->lastcall;
+}
+
+/* canonical copy of each atom on this rank (the owned one, else the first ghost), and
+   the inverse mass and moment of inertia of every copy */
+void FixShardlowRot::index_atoms()
+{
   const tagint *const tag = atom->tag;
-  const int ntotal = list->inum + list->gnum;
-  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
-
-  // this rank's sub-domain in fractional coordinates
-  double lo[3], hi[3];
-  if (domain->triclinic) {
-    for (int d = 0; d < 3; d++) {
-      lo[d] = domain->sublo_lamda[d];
-      hi[d] = domain->subhi_lamda[d];
-    }
-  } else {
-    for (int d = 0; d < 3; d++) {
-      lo[d] = (domain->sublo[d] - domain->boxlo[d]) / domain->prd[d];
-      hi[d] = (domain->subhi[d] - domain->boxlo[d]) / domain->prd[d];
-    }
-  }
-
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const bool newton_pair = force->newton_pair;
-
-  // canonical copy of each atom on this rank: the owned one, else the first ghost;
-  // per-atom inverse mass and moment of inertia
+  const int nall = atom->nlocal + atom->nghost;
   tagint max_tag = 0;
   for (int i = 0; i < nall; i++) max_tag = std::max(max_tag, tag[i]);
-  const bool by_array = max_tag <= std::max<tagint>(1000000, 4 * static_cast<tagint>(nall));
+  canonical_by_array = max_tag <= std::max<tagint>(1000000, 4 * static_cast<tagint>(nall));
   canonical_hash.clear();
-  if (by_array) {
+  if (canonical_by_array) {
     canonical_by_tag.resize(max_tag + 1);
     for (int i = nall - 1; i >= 0; i--) canonical_by_tag[tag[i]] = i;    // lowest index wins
   } else {
     canonical_hash.reserve(nall);
     for (int i = 0; i < nall; i++) canonical_hash.emplace(tag[i], i);
   }
-  auto canonical = [&](tagint t) { return by_array ? canonical_by_tag[t] : canonical_hash.at(t); };
   inv_mass.resize(nall);
   inv_inertia.resize(nall);
   for (int i = 0; i < nall; i++) {
@@ -238,26 +222,79 @@ void FixShardlowRot::build_sweep()
     const double R = atom->radius[i];
     inv_inertia[i] = R > 0.0 ? 1.0 / (inertia * atom->rmass[i] * R * R) : 0.0;
   }
+}
 
-  auto fractional = [&](const double *r, double *f) {
-    if (domain->triclinic) domain->x2lamda(const_cast<double *>(r), f);
-    else
-      for (int d = 0; d < 3; d++) f[d] = (r[d] - domain->boxlo[d]) / domain->prd[d];
-  };
-  // periodic image of copy k relative to the canonical copy c
-  auto image = [&](int k, int c, int8_t *img) {
-    if (k == c) {
-      img[0] = img[1] = img[2] = 0;
-      return;
+void FixShardlowRot::fractional(const double *r, double *s) const
+{
+  if (domain->triclinic) domain->x2lamda(const_cast<double *>(r), s);
+  else
+    for (int d = 0; d < 3; d++) s[d] = (r[d] - domain->boxlo[d]) / domain->prd[d];
+}
+
+/* periodic image of copy k relative to the canonical copy c */
+void FixShardlowRot::image(int k, int c, int8_t *img) const
+{
+  if (k == c) {
+    img[0] = img[1] = img[2] = 0;
+    return;
+  }
+  double sk[3], sc[3];
+  fractional(atom->x[k], sk);
+  fractional(atom->x[c], sc);
+  for (int d = 0; d < 3; d++) img[d] = static_cast<int8_t>(std::lround(sk[d] - sc[d]));
+}
+
+/* the cell q of the midpoint of a pair's two copies, and whether this rank sweeps this
+   representation of the pair: on several ranks the one with its midpoint in the box and
+   in a cell whose centre lies in this rank's sub-domain [lo, hi) (fractional), on one
+   rank the only one, wrapped into the box */
+bool FixShardlowRot::pair_cell(const double *xi, const double *xj, const double *lo,
+                               const double *hi, int *q) const
+{
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  const double mid[3] = {0.5 * (xi[0] + xj[0]), 0.5 * (xi[1] + xj[1]), 0.5 * (xi[2] + xj[2])};
+  double s[3];
+  fractional(mid, s);
+  for (int d = 0; d < 3; d++) {
+    if (periodic[d]) {
+      if (!ghost_pairs) s[d] -= std::floor(s[d]);
+      else if (s[d] < 0.0 || s[d] >= 1.0) return false;
     }
-    double sk[3], sc[3];
-    fractional(x[k], sk);
-    fractional(x[c], sc);
-    for (int d = 0; d < 3; d++) img[d] = static_cast<int8_t>(std::lround(sk[d] - sc[d]));
-  };
+    q[d] = std::min(ncell[d] - 1, std::max(0, static_cast<int>(std::floor(s[d] * ncell[d]))));
+    if (!ghost_pairs) continue;
+    const double centre = (q[d] + 0.5) / ncell[d];
+    const bool last = comm->myloc[d] == comm->procgrid[d] - 1;
+    const bool first = comm->myloc[d] == 0;
+    // non-periodic edges: cells beyond the outer sub-domains belong to them
+    if (!(centre >= lo[d] || (first && !periodic[d])) ||
+        !(centre < hi[d] || (last && !periodic[d])))
+      return false;
+  }
+  return true;
+}
+
+/* the candidate pairs of the neighbor list that carry friction, each once, with the key
+   colour * ncells + cell of each */
+void FixShardlowRot::collect_pairs(std::vector<size_t> &order)
+{
+  const double *const *const x = atom->x;
+  const int *const type = atom->type;
+  const int *const mask = atom->mask;
+  const tagint *const tag = atom->tag;
+  const int ntotal = list->inum + list->gnum;
+  const int nlocal = atom->nlocal;
+  const bool newton_pair = force->newton_pair;
+
+  // this rank's sub-domain in fractional coordinates
+  double lo[3], hi[3];
+  for (int d = 0; d < 3; d++) {
+    lo[d] = domain->triclinic ? domain->sublo_lamda[d]
+                              : (domain->sublo[d] - domain->boxlo[d]) / domain->prd[d];
+    hi[d] = domain->triclinic ? domain->subhi_lamda[d]
+                              : (domain->subhi[d] - domain->boxlo[d]) / domain->prd[d];
+  }
 
   sweep.clear();
-  std::vector<size_t> order;    // of each pair: colour, then cell (then the two tags)
   const int ncells = ncell[0] * ncell[1] * ncell[2];
   for (int ii = 0; ii < ntotal; ii++) {
     const int i0 = list->ilist[ii];
@@ -269,36 +306,11 @@ void FixShardlowRot::build_sweep()
       // the ghost list holds each pair once with j > i; the half list of one rank too,
       // except that without newton a pair across the boundary appears from both sides
       if (ghost_pairs ? j0 <= i0 : (!newton_pair && j0 >= nlocal && tag[j0] < tag[i0])) continue;
-      const int kind = pair->pair_kind(type[i0], type[j0]);
-      const DPDRot::PairCoeffs &c = pair->pair_coeffs(type[i0], type[j0]);
-      const bool shear = DPDRot::kind_has_shear(kind) && c.gammaS > 0.0;
-      if (c.gammaC <= 0.0 && !shear) continue;
-
-      const double mid[3] = {0.5 * (x[i0][0] + x[j0][0]), 0.5 * (x[i0][1] + x[j0][1]),
-                             0.5 * (x[i0][2] + x[j0][2])};
-      double s[3];
-      fractional(mid, s);
-
-      // one representation of each pair: on several ranks the one with its midpoint
-      // in the box and in a cell this rank owns; on one rank the only one, wrapped
+      const DPDRot::Kind kind = coeffs.kind(type[i0], type[j0]);
+      const DPDRot::PairCoeffs &c = coeffs.coeff(type[i0], type[j0]);
+      if (c.gammaC <= 0.0 && !kind.shear) continue;
       int q[3];
-      bool take = true;
-      for (int d = 0; d < 3 && take; d++) {
-        if (periodic[d]) {
-          if (!ghost_pairs) s[d] -= std::floor(s[d]);
-          else if (s[d] < 0.0 || s[d] >= 1.0) take = false;
-        }
-        q[d] = std::min(ncell[d] - 1, std::max(0, static_cast<int>(std::floor(s[d] * ncell[d]))));
-        if (!ghost_pairs) continue;
-        const double centre = (q[d] + 0.5) / ncell[d];
-        const bool last = comm->myloc[d] == comm->procgrid[d] - 1;
-        const bool first = comm->myloc[d] == 0;
-        // non-periodic edges: cells beyond the outer sub-domains belong to them
-        if (!(centre >= lo[d] || (first && !periodic[d])) ||
-            !(centre < hi[d] || (last && !periodic[d])))
-          take = false;
-      }
-      if (!take) continue;
+      if (!pair_cell(x[i0], x[j0], lo, hi, q)) continue;
 
       SweepPair sp;
       const bool ordered = tag[i0] < tag[j0];
@@ -308,7 +320,7 @@ void FixShardlowRot::build_sweep()
       sp.cj = canonical(tag[sp.j]);
       sp.tag_i = tag[sp.i];
       sp.tag_j = tag[sp.j];
-      if (shear && !(inv_inertia[sp.ci] > 0.0 && inv_inertia[sp.cj] > 0.0))
+      if (kind.shear && !(inv_inertia[sp.ci] > 0.0 && inv_inertia[sp.cj] > 0.0))
         error->one(FLERR, "Fix shardlow/rot: atoms {} and {} have shear friction but zero radius",
                    sp.tag_i, sp.tag_j);
       sp.kind = kind;
@@ -317,8 +329,8 @@ void FixShardlowRot::build_sweep()
       sp.coeffs = &c;
       sp.inertia.inv_mi = inv_mass[sp.ci];
       sp.inertia.inv_mj = inv_mass[sp.cj];
-      sp.inertia.inv_Ii = shear ? inv_inertia[sp.ci] : 0.0;
-      sp.inertia.inv_Ij = shear ? inv_inertia[sp.cj] : 0.0;
+      sp.inertia.inv_Ii = kind.shear ? inv_inertia[sp.ci] : 0.0;
+      sp.inertia.inv_Ij = kind.shear ? inv_inertia[sp.cj] : 0.0;
       image(sp.i, sp.ci, sp.img_i);
       image(sp.j, sp.cj, sp.img_j);
       int cq[3];
@@ -330,11 +342,15 @@ void FixShardlowRot::build_sweep()
       sweep.push_back(sp);
     }
   }
+}
 
-  // bucket by (colour, cell), then each cell's pairs by their tags, then deal them out
-  // with a stride: consecutive pairs of the tag order mostly share their first
-  // particle, and a pair update that waits for the previous one's velocities leaves
-  // the core idle. Indices are sorted; the pairs then move once, into sweep order.
+/* bucket by (colour, cell), then each cell's pairs by their tags, then deal them out
+   with a stride: consecutive pairs of the tag order mostly share their first
+   particle, and a pair update that waits for the previous one's velocities leaves
+   the core idle. Indices are sorted; the pairs then move once, into sweep order. */
+void FixShardlowRot::order_sweep(const std::vector<size_t> &order)
+{
+  const int ncells = ncell[0] * ncell[1] * ncell[2];
   std::vector<int> count(static_cast<size_t>(ncolour[0]) * ncolour[1] * ncolour[2] * ncells + 1, 0);
   for (const size_t key : order) count[key + 1]++;
   for (size_t k = 1; k < count.size(); k++) count[k] += count[k - 1];
@@ -376,7 +392,6 @@ void FixShardlowRot::build_sweep()
   ncolours = ncolour[0] * ncolour[1] * ncolour[2];
   colour_begin.assign(ncolours + 1, 0);
   for (int c = 0; c <= ncolours; c++) colour_begin[c] = count[static_cast<size_t>(c) * ncells];
-  built_at = neighbor->lastcall;
 }
 
 void FixShardlowRot::initial_integrate(int vflag)
@@ -431,12 +446,12 @@ void FixShardlowRot::prepare_active(double dt)
       ap.del[1] = x[p.i][1] - x[p.j][1];
       ap.del[2] = x[p.i][2] - x[p.j][2];
       ap.rsq = ap.del[0] * ap.del[0] + ap.del[1] * ap.del[1] + ap.del[2] * ap.del[2];
-      n += (ap.rsq < p.cutsq) & (ap.rsq >= 1.0e-20);
+      n += (ap.rsq < p.cutsq) & (ap.rsq >= DPDRot::RSQ_MIN);
     }
     active_begin[colour + 1] = n;
   }
 
-  const double kT = pair->kT();
+  const double kT = coeffs.kT;
   const uint64_t step = static_cast<uint64_t>(update->ntimestep);
   DPDRot::PairState ps;
   for (int a = 0; a < n; a++) {
@@ -446,11 +461,12 @@ void FixShardlowRot::prepare_active(double dt)
     ps.rsq = ap.rsq;
     ps.lam_ij = sp.lam_ij;
     ps.lam_ji = 1.0 - sp.lam_ij;
-    if (DPDRot::kind_has_shear(sp.kind))
-      noise.draw<DPDRot::NOISE_GAUSSIAN, true>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
-    else
-      noise.draw<DPDRot::NOISE_GAUSSIAN, false>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
-    DPDRot::pair_update_coefficients_kind(sp.kind, *sp.coeffs, kT, dt, ps, sp.inertia, ap.update);
+    DPDRot::dispatch_friction(sp.kind, [&](auto spec) {
+      using S = decltype(spec);
+      noise.draw<DPDRot::NOISE_GAUSSIAN, S::shear>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
+      DPDRot::pair_update_coefficients<S::env, S::shear>(*sp.coeffs, kT, dt, ps, sp.inertia,
+                                                         ap.update);
+    });
   }
 }
 
@@ -499,7 +515,7 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
       if (mask[ci] & deform_bit) add_image_velocity(h_rate, a[0], a[1], a[2], 1.0, dvij);
       if (mask[cj] & deform_bit) add_image_velocity(h_rate, b[0], b[1], b[2], -1.0, dvij);
     }
-    const bool shear = DPDRot::kind_has_shear(sp.kind);
+    const bool shear = sp.kind.shear;
     const double lam_ij = sp.lam_ij, lam_ji = 1.0 - sp.lam_ij;
     if (shear) DPDRot::apply_pair_update<true>(ap.update, del, dvij, wi, wj, lam_ij, lam_ji, J);
     else DPDRot::apply_pair_update<false>(ap.update, del, dvij, wi, wj, lam_ij, lam_ji, J);

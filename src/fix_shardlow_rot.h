@@ -13,17 +13,16 @@ FixStyle(shardlow/rot,FixShardlowRot);
 #define LMP_FIX_SHARDLOW_ROT_H
 
 #include "fix.h"
+#include "pair_dpd_rot.h"
 
-#include "dpd_rot_kernel.h"
 #include "dpd_rot_noise.h"
+#include "dpd_rot_shardlow.h"
 
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
 
 namespace LAMMPS_NS {
-
-class PairDPDRot;
 
 class FixShardlowRot : public Fix {
  public:
@@ -50,7 +49,7 @@ class FixShardlowRot : public Fix {
     int i, j;             // positional copies, tag(i) < tag(j)
     int ci, cj;           // canonical copies
     tagint tag_i, tag_j;
-    int kind;             // kernel kind of the type pair
+    DPDRot::Kind kind;    // kernel kind of the type pair
     int8_t img_i[3], img_j[3];  // periodic image of each positional copy relative to
                                 // its canonical copy (Lees-Edwards velocity offset)
     double lam_ij;        // lambda weight of i
@@ -68,7 +67,7 @@ class FixShardlowRot : public Fix {
   static constexpr int SWEEP_STRIDE = 16;    // interleaving of a cell's pairs
 
   double inertia;                 // I = inertia m R^2
-  PairDPDRot *pair;
+  PairDPDRot::View coeffs;        // of the pair style, from init
   class NeighList *list;
   bigint built_at;                // neighbor build the sweep list belongs to
   std::vector<SweepPair> sweep;
@@ -90,6 +89,7 @@ class FixShardlowRot : public Fix {
   bool ghost_pairs;               // several ranks: pairs between ghosts, comm per colour
   // canonical copy of each tag at the last build: an array by tag where tags are dense
   // enough (as LAMMPS's own atom map), else a hash
+  bool canonical_by_array;
   std::vector<int> canonical_by_tag;
   std::unordered_map<tagint, int> canonical_hash;
   DPDRot::PairNoise noise;
@@ -99,7 +99,20 @@ class FixShardlowRot : public Fix {
   void check_setup();
   double required_ghost_cutoff() const;
   int cell_count(double width) const;
+  // build_sweep() in steps: the atoms' canonical copies and inverse masses, the candidate
+  // pairs with their (colour, cell) keys, then the pairs in sweep order
   void build_sweep();
+  void index_atoms();
+  int canonical(tagint t) const
+  {
+    return canonical_by_array ? canonical_by_tag[t] : canonical_hash.at(t);
+  }
+  void collect_pairs(std::vector<size_t> &order);
+  bool pair_cell(const double *xi, const double *xj, const double *lo, const double *hi,
+                 int *q) const;
+  void fractional(const double *r, double *s) const;
+  void image(int k, int c, int8_t *img) const;
+  void order_sweep(const std::vector<size_t> &order);
   void prepare_active(double dt);
   // GHOSTS: canonical copies may be ghosts (several ranks); VREMAP: Lees-Edwards image
   // velocities; VIRIAL: accumulate the impulse virial

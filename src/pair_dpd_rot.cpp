@@ -21,7 +21,6 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
-#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -129,7 +128,7 @@ void PairDPDRot::allocate()
       sexp[i][j] = 1.0;
     }
   coeffs.assign((n + 1) * (n + 1), DPDRot::PairCoeffs());
-  kinds.assign((n + 1) * (n + 1), 0);
+  kinds.assign((n + 1) * (n + 1), DPDRot::Kind());
   coeff_stride = n + 1;
 }
 
@@ -245,8 +244,9 @@ void PairDPDRot::init_style()
                         "got {}", force->special_lj[k]);
   neighbor->add_request(this);
   box_checked = false;
-  // under fix shardlow/rot the fix integrates friction and noise exactly
-  conservative_only = !modify->get_fix_by_style("^shardlow/rot").empty();
+  // full dynamics unless a fix shardlow/rot, initialised after this, takes the friction
+  // and noise over (use_conservative_only)
+  conservative_only = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -282,13 +282,8 @@ void PairDPDRot::coeffs_to_kernel(int i, int j)
   c.s = sexp[i][j];
   c.rc = cut[i][j];
   c.finalize(force->boltz * temperature);
-
-  int cons = DPDRot::CONS_NONE;
-  if (a[i][j] != 0.0) cons = bexp[i][j] > 0.0 ? DPDRot::CONS_EXP : DPDRot::CONS_LINEAR;
-  const bool shear = gammaS[i][j] > 0.0;
-  const int kind = DPDRot::kernel_kind(cons, DPDRot::envelope_kind(c.s), shear);
   coeffs[i * ntp1 + j] = coeffs[j * ntp1 + i] = c;
-  kinds[i * ntp1 + j] = kinds[j * ntp1 + i] = kind;
+  kinds[i * ntp1 + j] = kinds[j * ntp1 + i] = DPDRot::Kind::of(c);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -312,17 +307,19 @@ double PairDPDRot::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
-bool PairDPDRot::pair_has_shear(int itype, int jtype) const
-{
-  return DPDRot::kind_has_shear(kinds[itype * (atom->ntypes + 1) + jtype]);
-}
-
 bool PairDPDRot::any_shear() const
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      if (pair_has_shear(i, j)) return true;
+      if (kinds[i * coeff_stride + j].shear) return true;
   return false;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairDPDRot::View PairDPDRot::view() const
+{
+  return {coeffs.data(), kinds.data(), coeff_stride, temperature, seed};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -400,19 +397,18 @@ void PairDPDRot::write_data_all(FILE *fp)
 double PairDPDRot::single(int, int, int itype, int jtype, double rsq, double,
                           double factor_dpd, double &fforce)
 {
-  const double r = sqrt(rsq);
   fforce = 0.0;
-  if (r < 1.0e-10 || rsq >= cutsq[itype][jtype]) return 0.0;
-  const DPDRot::PairCoeffs &c = coeffs[itype * (atom->ntypes + 1) + jtype];
-  const double wd = 1.0 - r * c.rcinv;
-  double energy = 0.0;
-  double fmag = 0.0;
-  if (bexp[itype][jtype] > 0.0)
-    fmag = DPDRot::conservative<DPDRot::CONS_EXP, true>(c, r, wd, energy);
-  else
-    fmag = DPDRot::conservative<DPDRot::CONS_LINEAR, true>(c, r, wd, energy);
-  fforce = factor_dpd * fmag / r;
-  return factor_dpd * energy;
+  if (rsq < DPDRot::RSQ_MIN || rsq >= cutsq[itype][jtype]) return 0.0;
+  // along a unit del the kernel's force is F(r)/r, LAMMPS's fforce
+  DPDRot::PairState ps;
+  ps.rsq = rsq;
+  ps.del[0] = 1.0;
+  ps.del[1] = ps.del[2] = 0.0;
+  DPDRot::PairResult res;
+  const int ij = itype * coeff_stride + jtype;
+  DPDRot::evaluate_conservative_kind<true>(kinds[ij], coeffs[ij], ps, res);
+  fforce = factor_dpd * res.f[0];
+  return factor_dpd * res.energy;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -51,18 +51,26 @@ class PairDPDRot : public Pair {
 
   // true if any type pair carries shear friction (torques possible)
   bool any_shear() const;
-  bool pair_has_shear(int itype, int jtype) const;
 
-  // for fix shardlow/rot, which integrates the friction and noise of every pair
-  // exactly while this style computes only the conservative forces
-  bool conservative_only = false;
-  const DPDRot::PairCoeffs &pair_coeffs(int itype, int jtype) const
-  {
-    return coeffs[itype * coeff_stride + jtype];
-  }
-  int pair_kind(int itype, int jtype) const { return kinds[itype * coeff_stride + jtype]; }
-  double kT() const { return temperature; }
-  int noise_seed() const { return seed; }
+  // The contract with fix shardlow/rot, which integrates the friction and noise of every
+  // pair exactly. Its init() calls use_conservative_only(): from then until this style's
+  // next init_style(), compute() adds the conservative forces only. It reads what it
+  // needs through a View, valid until the next init.
+  void use_conservative_only() { conservative_only = true; }
+  struct View {
+    const DPDRot::PairCoeffs *coeffs;    // per type pair, flat (ntypes+1)^2
+    const DPDRot::Kind *kinds;
+    int stride;                          // ntypes + 1
+    double kT;
+    int seed;
+
+    const DPDRot::PairCoeffs &coeff(int itype, int jtype) const
+    {
+      return coeffs[itype * stride + jtype];
+    }
+    DPDRot::Kind kind(int itype, int jtype) const { return kinds[itype * stride + jtype]; }
+  };
+  View view() const;
 
  protected:
   double temperature, cut_global;
@@ -76,10 +84,11 @@ class PairDPDRot : public Pair {
 
   // precomputed per type pair, flat (ntypes+1)^2
   std::vector<DPDRot::PairCoeffs> coeffs;
-  std::vector<int> kinds;
+  std::vector<DPDRot::Kind> kinds;
   int coeff_stride = 0;    // ntypes + 1
 
   bool box_checked;
+  bool conservative_only = false;    // fix shardlow/rot handles friction and noise
 
   void allocate();
   void coeffs_to_kernel(int i, int j);

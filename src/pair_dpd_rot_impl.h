@@ -1,14 +1,17 @@
 /* -*- c++ -*- ----------------------------------------------------------
    DPD-ROT: the dpd/rot pair loop, shared by dpd/rot and dpd/rot/omp.
    Templated on EVFLAG/EFLAG/NEWTON_PAIR (as LAMMPS's OPT package), on the
-   noise kind, and on DISSIPATIVE (0 under fix shardlow/rot: conservative forces only); the per-pair physics is dispatched by type pair to inlined
-   specialisations of DPDRot::evaluate_pair.
+   noise kind, and on DISSIPATIVE (0 under fix shardlow/rot: conservative forces
+   only); the per-pair physics is dispatched on the type pair's DPDRot::Kind to
+   inlined specialisations of DPDRot::evaluate_pair.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_DPD_ROT_IMPL_H
 #define LMP_PAIR_DPD_ROT_IMPL_H
 
 #include "pair_dpd_rot.h"
+
+#include "dpdrot_ev_dispatch.h"
 
 #include "atom.h"
 #include "force.h"
@@ -23,9 +26,6 @@ namespace LAMMPS_NS {
 template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int NOISE, int DISSIPATIVE, class Tally>
 void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, Tally &&tally)
 {
-  // particles closer than this have no direction: DPD lets them pass through
-  constexpr double RSQ_MIN = 1.0e-20;
-
   // LAMMPS's per-atom 3-vectors are contiguous rows: index them directly (as the OPT and
   // OPENMP styles do) instead of through the row-pointer tables, one load fewer per access
   auto rows = [](auto **a) { return a ? a[0] : nullptr; };
@@ -63,7 +63,7 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
     const tagint tagi = tag[i];
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const int *const kind_row = &kinds[itype * ntp1];
+    const DPDRot::Kind *const kind_row = &kinds[itype * ntp1];
     const DPDRot::PairCoeffs *const coeff_row = &coeffs[itype * ntp1];
     const double *const cutsq_row = &cutsq_flat[itype * ntp1];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0, ti0 = 0.0, ti1 = 0.0, ti2 = 0.0;
@@ -88,7 +88,7 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
         near_rsq[in_range] = rsq;
         // special_bonds factors are 0 or 1 (checked in init_style): 0 excludes the pair;
         // special_lj[0] = 1 for ordinary neighbors
-        in_range += (rsq < cutsq_row[type[j]]) & (rsq >= RSQ_MIN) &
+        in_range += (rsq < cutsq_row[type[j]]) & (rsq >= DPDRot::RSQ_MIN) &
             (special_lj[sbmask(jraw)] != 0.0);
       }
       for (int n = 0; n < in_range; ++n) {
@@ -99,8 +99,8 @@ void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, T
         ps.del[2] = xi2 - x[3 * j + 2];
         const int jtype = type[j];
 
-        const int kind = kind_row[jtype];
-        const bool shear = DISSIPATIVE && DPDRot::kind_has_shear(kind);
+        const DPDRot::Kind kind = kind_row[jtype];
+        const bool shear = DISSIPATIVE && kind.shear;
         if (!DISSIPATIVE) {
           DPDRot::evaluate_conservative_kind<EFLAG != 0>(kind, coeff_row[jtype], ps, res);
         } else {
@@ -156,25 +156,15 @@ template <class Tally>
 void PairDPDRot::eval_dispatch(int iifrom, int iito, double **f, double **torque, Tally &&tally)
 {
   const bool gauss = noise_kind == DPDRot::NOISE_GAUSSIAN;
-  const bool newton = force->newton_pair != 0;
-#define DPDROT_EVAL(EV, E, NP)                                                             \
-  (conservative_only                                                                       \
-       ? eval_range<EV, E, NP, DPDRot::NOISE_GAUSSIAN, 0>(iifrom, iito, f, torque, tally)  \
-       : gauss ? eval_range<EV, E, NP, DPDRot::NOISE_GAUSSIAN, 1>(iifrom, iito, f, torque, tally) \
-               : eval_range<EV, E, NP, DPDRot::NOISE_UNIFORM, 1>(iifrom, iito, f, torque, tally))
-  if (evflag) {
-    if (eflag_either) {
-      if (newton) DPDROT_EVAL(1, 1, 1);
-      else DPDROT_EVAL(1, 1, 0);
-    } else {
-      if (newton) DPDROT_EVAL(1, 0, 1);
-      else DPDROT_EVAL(1, 0, 0);
-    }
-  } else {
-    if (newton) DPDROT_EVAL(0, 0, 1);
-    else DPDROT_EVAL(0, 0, 0);
-  }
-#undef DPDROT_EVAL
+  dispatch_ev(evflag, eflag_either, force->newton_pair, [&](auto ev, auto e, auto np) {
+    constexpr int EV = decltype(ev)::value, E = decltype(e)::value, NP = decltype(np)::value;
+    if (conservative_only)
+      eval_range<EV, E, NP, DPDRot::NOISE_GAUSSIAN, 0>(iifrom, iito, f, torque, tally);
+    else if (gauss)
+      eval_range<EV, E, NP, DPDRot::NOISE_GAUSSIAN, 1>(iifrom, iito, f, torque, tally);
+    else
+      eval_range<EV, E, NP, DPDRot::NOISE_UNIFORM, 1>(iifrom, iito, f, torque, tally);
+  });
 }
 
 }    // namespace LAMMPS_NS

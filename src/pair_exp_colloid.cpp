@@ -198,7 +198,7 @@ double PairExpColloid::single(int, int, int itype, int jtype, double rsq, double
                               double factor_lj, double &fforce)
 {
   fforce = 0.0;
-  if (rsq >= cutsq[itype][jtype] || rsq < 1.0e-20) return 0.0;
+  if (rsq >= cutsq[itype][jtype] || rsq < DPDRot::RSQ_MIN) return 0.0;
   const DPDRot::PairCoeffs &c = coeffs[itype * (atom->ntypes + 1) + jtype];
   const double r = sqrt(rsq);
   double energy = 0.0;

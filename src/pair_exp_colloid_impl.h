@@ -8,6 +8,8 @@
 
 #include "pair_exp_colloid.h"
 
+#include "dpdrot_ev_dispatch.h"
+
 #include "atom.h"
 #include "force.h"
 #include "neigh_list.h"
@@ -19,7 +21,6 @@ namespace LAMMPS_NS {
 template <int EVFLAG, int EFLAG, int NEWTON_PAIR, class Tally>
 void PairExpColloid::eval_range(int iifrom, int iito, double **f, Tally &&tally)
 {
-  constexpr double RSQ_MIN = 1.0e-20;
   const double *const *const x = atom->x;
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
@@ -49,7 +50,7 @@ void PairExpColloid::eval_range(int iifrom, int iito, double **f, Tally &&tally)
       const double dz = xi2 - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const int jtype = type[j];
-      if (rsq >= cutsq_row[jtype] || rsq < RSQ_MIN) continue;
+      if (rsq >= cutsq_row[jtype] || rsq < DPDRot::RSQ_MIN) continue;
 
       const DPDRot::PairCoeffs &c = coeff_row[jtype];
       const double r = std::sqrt(rsq);
@@ -76,19 +77,10 @@ void PairExpColloid::eval_range(int iifrom, int iito, double **f, Tally &&tally)
 template <class Tally>
 void PairExpColloid::eval_dispatch(int iifrom, int iito, double **f, Tally &&tally)
 {
-  const bool newton = force->newton_pair != 0;
-  if (evflag) {
-    if (eflag_either) {
-      if (newton) eval_range<1, 1, 1>(iifrom, iito, f, tally);
-      else eval_range<1, 1, 0>(iifrom, iito, f, tally);
-    } else {
-      if (newton) eval_range<1, 0, 1>(iifrom, iito, f, tally);
-      else eval_range<1, 0, 0>(iifrom, iito, f, tally);
-    }
-  } else {
-    if (newton) eval_range<0, 0, 1>(iifrom, iito, f, tally);
-    else eval_range<0, 0, 0>(iifrom, iito, f, tally);
-  }
+  dispatch_ev(evflag, eflag_either, force->newton_pair, [&](auto ev, auto e, auto np) {
+    eval_range<decltype(ev)::value, decltype(e)::value, decltype(np)::value>(iifrom, iito, f,
+                                                                              tally);
+  });
 }
 
 }    // namespace LAMMPS_NS

@@ -1,9 +1,11 @@
-// Unit tests of the per-pair evaluator (dpd_rot_kernel.h) and the pair noise
-// (dpd_rot_noise.h) against an independent Eigen transcription of the paper's
-// matrix equations (Pan, Caswell & Karniadakis 2010, eqs 1-11).
+// Unit tests of the per-pair evaluator (dpd_rot_kernel.h), the pair noise
+// (dpd_rot_noise.h) and the exact pair update (dpd_rot_shardlow.h) against an
+// independent Eigen transcription of the paper's matrix equations (Pan, Caswell &
+// Karniadakis 2010, eqs 1-11).
 
 #include "dpd_rot_kernel.h"
 #include "dpd_rot_noise.h"
+#include "dpd_rot_shardlow.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -32,7 +34,7 @@ struct Reference {
   Vector3d f, ti, tj;
 };
 
-Reference paper_matrix_form(const Case &k, int cons)
+Reference paper_matrix_form(const Case &k, Conservative cons)
 {
   const double r = k.del.norm();
   const Vector3d e = k.del / r;
@@ -126,20 +128,20 @@ Vector3d vec(const double *v) { return Vector3d(v[0], v[1], v[2]); }
 TEST(Kernel, MatchesPaperMatrixForm)
 {
   std::mt19937_64 gen(12345);
-  const double envs[] = {1.0, 0.5, 0.25, 0.37};
-  for (int cons = 0; cons < CONS_COUNT; cons++)
-    for (double s : envs)
-      for (int shear = 0; shear < 2; shear++)
+  const std::pair<double, Envelope> envs[] = {
+      {1.0, ENV_ONE}, {0.5, ENV_HALF}, {0.25, ENV_QUARTER}, {0.37, ENV_GENERAL}};
+  for (Conservative cons : {CONS_NONE, CONS_LINEAR, CONS_EXP})
+    for (const auto &[s, env] : envs)
+      for (const bool shear : {false, true})
         for (int trial = 0; trial < 200; trial++) {
-          Case k = random_case(gen, s, shear != 0);
+          Case k = random_case(gen, s, shear);
           if (cons != CONS_EXP) {
             k.c.b = 0.0;
             k.c.finalize(1.0);
           }
           const PairState p = kernel_state(k);
           PairResult res;
-          const int kind = kernel_kind(cons, envelope_kind(s), shear != 0);
-          evaluate_pair_kind<true>(kind, k.c, p, res);
+          evaluate_pair_kind<true>(Kind{cons, env, shear}, k.c, p, res);
           const Reference ref = paper_matrix_form(k, cons);
           ASSERT_LT(rel_err(vec(res.f), ref.f), 1e-12) << "cons " << cons << " s " << s;
           if (shear) {
@@ -194,7 +196,7 @@ TEST(Kernel, PairAntisymmetryAndTorqueIdentity)
   PairNoise noise(4242);
   for (int trial = 0; trial < 1000; trial++) {
     Case k = random_case(gen, 0.25, true);
-    const int kind = kernel_kind(trial % 3, ENV_QUARTER, true);
+    const Kind kind{Conservative(trial % 3), ENV_QUARTER, true};
     const uint64_t ti = 1 + trial, tj = 5000 - trial;
     PairState pij = kernel_state(k), pji = kernel_state(k);
     for (int d = 0; d < 3; d++) {
@@ -229,7 +231,7 @@ TEST(Kernel, PairConservesAngularMomentum)
     Case k = random_case(gen, 1.0, true);
     const Vector3d xj(0.3, -1.2, 2.5), xi = xj + k.del;
     PairResult a;
-    evaluate_pair_kind<false>(kernel_kind(CONS_EXP, ENV_ONE, true), k.c, kernel_state(k), a);
+    evaluate_pair_kind<false>(Kind{CONS_EXP, ENV_ONE, true}, k.c, kernel_state(k), a);
     const Vector3d L = xi.cross(vec(a.f)) - xj.cross(vec(a.f)) + vec(a.ti) + vec(a.tj);
     EXPECT_LT(L.norm(), 1e-12 * (1.0 + vec(a.f).norm()));
   }
@@ -413,6 +415,20 @@ struct TwoSpheres {
   }
 };
 
+// The whole update of one pair: the impulse J on i. Returns false if the pair carries
+// no friction.
+bool exact_pair_impulse(const Kind &kind, const PairCoeffs &c, double kT, double dt,
+                        const PairState &p, const PairInertia &m, double J[3])
+{
+  dispatch_friction(kind, [&](auto spec) {
+    using S = decltype(spec);
+    PairUpdate pu;
+    pair_update_coefficients<S::env, S::shear>(c, kT, dt, p, m, pu);
+    apply_pair_update<S::shear>(pu, p.del, p.dv, p.wi, p.wj, p.lam_ij, p.lam_ji, J);
+  });
+  return c.gammaC > 0.0 || (kind.shear && c.gammaS > 0.0);
+}
+
 PairState pair_state(const Vector3d &del, const TwoSpheres &b, const double xi_par,
                      const Vector3d &xi)
 {
@@ -453,7 +469,7 @@ TEST(ExactPairUpdate, ModeVariancesMomentumAndAngularMomentum)
   const double mu_perp = mu_par + del.squaredNorm() *
       (body.lam_ij * body.lam_ij / body.Ii + (1 - body.lam_ij) * (1 - body.lam_ij) / body.Ij);
   const double f2 = std::sqrt(1.0 - del.norm() / c.rc);
-  const int kind = kernel_kind(CONS_NONE, ENV_QUARTER, true);
+  const Kind kind{CONS_NONE, ENV_QUARTER, true};
 
   for (double dt : {1e-4, 2e-3, 5e-2}) {
     const double kpar = c.gammaC * f2 * mu_par, kperp = c.gammaS * f2 * mu_perp;
@@ -472,7 +488,7 @@ TEST(ExactPairUpdate, ModeVariancesMomentumAndAngularMomentum)
       const Vector3d xi(gauss(rng), gauss(rng), gauss(rng));
       const PairState p = pair_state(del, b, gauss(rng), xi);
       double J[3];
-      ASSERT_TRUE(exact_pair_impulse_kind(kind, c, kT, dt, p, inertia, J));
+      ASSERT_TRUE(exact_pair_impulse(kind, c, kT, dt, p, inertia, J));
       // positions of i and j: the momentum moment r x p is taken about the origin
       const Vector3d xi_pos(1.0, 2.0, 3.0), xj_pos = xi_pos - del;
       const Vector3d P0 = b.mi * b.vi + b.mj * b.vj;
@@ -511,7 +527,7 @@ TEST(ExactPairUpdate, StationaryAndSmallStepLimit)
   const Vector3d e = del.normalized();
   const PairInertia inertia{1 / m, 1 / m, 1 / I, 1 / I};
   const double mu_par = 2 / m, mu_perp = mu_par + del.squaredNorm() * 0.5 / I;
-  const int kind = kernel_kind(CONS_NONE, ENV_QUARTER, true);
+  const Kind kind{CONS_NONE, ENV_QUARTER, true};
   std::mt19937_64 rng(5);
   std::normal_distribution<double> gauss;
 
@@ -530,7 +546,7 @@ TEST(ExactPairUpdate, StationaryAndSmallStepLimit)
     const PairState p =
         pair_state(del, b, gauss(rng), Vector3d(gauss(rng), gauss(rng), gauss(rng)));
     double J[3];
-    exact_pair_impulse_kind(kind, c, 1.0, 0.5, p, inertia, J);
+    exact_pair_impulse(kind, c, 1.0, 0.5, p, inertia, J);
     b.apply(del, Vector3d(J[0], J[1], J[2]));
     const Vector3d u = b.u(del);
     s_par += u.dot(e) * u.dot(e);
@@ -549,7 +565,7 @@ TEST(ExactPairUpdate, StationaryAndSmallStepLimit)
                                           0.8, Vector3d(-0.3, 1.2, 0.4))
                              : pair_state(del, b, 0.0, Vector3d::Zero());
     double J[3];
-    exact_pair_impulse_kind(kind, c, 1.0, dt, p, inertia, J);
+    exact_pair_impulse(kind, c, 1.0, dt, p, inertia, J);
     p.noise_scale = 1.0 / std::sqrt(dt);
     PairResult ref;
     evaluate_pair_kind<false>(kind, c, p, ref);
