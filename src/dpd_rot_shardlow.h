@@ -13,7 +13,9 @@
 
 namespace DPDRot {
 
-// Inverse masses and inverse moments of inertia of the two particles of a pair.
+// Inverse masses and inverse moments of inertia of the two particles of a pair, as the
+// velocity and spin changes per unit impulse and angular impulse (in LAMMPS units
+// ftm2v/m and ftm2v/I, so that kT mu is a velocity variance in any unit system).
 struct PairInertia {
   double inv_mi, inv_mj;
   double inv_Ii, inv_Ij;

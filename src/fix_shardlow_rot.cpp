@@ -199,7 +199,7 @@ void FixShardlowRot::build_sweep()
 }
 
 /* canonical copy of each atom on this rank (the owned one, else the first ghost), and
-   the inverse mass and moment of inertia of every copy */
+   the velocity and spin change per unit impulse of every copy */
 void FixShardlowRot::index_atoms()
 {
   const tagint *const tag = atom->tag;
@@ -215,12 +215,14 @@ void FixShardlowRot::index_atoms()
     canonical_hash.reserve(nall);
     for (int i = 0; i < nall; i++) canonical_hash.emplace(tag[i], i);
   }
+  // dv = ftm2v J / m, as the integrators convert force to velocity
+  const double ftm2v = force->ftm2v;
   inv_mass.resize(nall);
   inv_inertia.resize(nall);
   for (int i = 0; i < nall; i++) {
-    inv_mass[i] = 1.0 / atom->rmass[i];
+    inv_mass[i] = ftm2v / atom->rmass[i];
     const double R = atom->radius[i];
-    inv_inertia[i] = R > 0.0 ? 1.0 / (inertia * atom->rmass[i] * R * R) : 0.0;
+    inv_inertia[i] = R > 0.0 ? ftm2v / (inertia * atom->rmass[i] * R * R) : 0.0;
   }
 }
 

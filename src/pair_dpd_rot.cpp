@@ -281,7 +281,7 @@ void PairDPDRot::coeffs_to_kernel(int i, int j)
   c.gammaS = gammaS[i][j];
   c.s = sexp[i][j];
   c.rc = cut[i][j];
-  c.finalize(force->boltz * temperature);
+  c.finalize(view().kT);
   coeffs[i * ntp1 + j] = coeffs[j * ntp1 + i] = c;
   kinds[i * ntp1 + j] = kinds[j * ntp1 + i] = DPDRot::Kind::of(c);
 }
@@ -315,11 +315,13 @@ bool PairDPDRot::any_shear() const
   return false;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   kT = boltz T, as stock pair_style dpd: T is in the unit system's temperature units
+------------------------------------------------------------------------- */
 
 PairDPDRot::View PairDPDRot::view() const
 {
-  return {coeffs.data(), kinds.data(), coeff_stride, temperature, seed};
+  return {coeffs.data(), kinds.data(), coeff_stride, force->boltz * temperature, seed};
 }
 
 /* ---------------------------------------------------------------------- */

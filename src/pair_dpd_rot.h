@@ -61,7 +61,7 @@ class PairDPDRot : public Pair {
     const DPDRot::PairCoeffs *coeffs;    // per type pair, flat (ntypes+1)^2
     const DPDRot::Kind *kinds;
     int stride;                          // ntypes + 1
-    double kT;
+    double kT;                           // boltz T, energy units
     int seed;
 
     const DPDRot::PairCoeffs &coeff(int itype, int jtype) const
@@ -73,7 +73,7 @@ class PairDPDRot : public Pair {
   View view() const;
 
  protected:
-  double temperature, cut_global;
+  double temperature, cut_global;    // T in temperature units: kT = boltz T
   int seed;
   int noise_kind;
   DPDRot::PairNoise noise;
