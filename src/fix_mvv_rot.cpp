@@ -52,8 +52,8 @@ inline void copy3(double *dst, const double *src)
 /* ---------------------------------------------------------------------- */
 
 FixMVVRot::FixMVVRot(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), lambda(0.5), inertia(0.4), dtv(0.0), dtf(0.0), dtl(0.0), rotate(true),
-    use_stored(false), first_step(true), stored_step(-1), fstore(nullptr)
+    Fix(lmp, narg, arg), lambda(0.5), inertia(DEFAULT_INERTIA), dtv(0.0), dtf(0.0), dtl(0.0),
+    rotate(true), use_stored(false), first_step(true), stored_step(-1), fstore(nullptr)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix mvv/rot requires atom_style sphere (per-atom radius, rmass, omega, "

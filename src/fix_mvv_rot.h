@@ -39,6 +39,10 @@ class FixMVVRot : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
+  // the moment of inertia factor k, I = k m R^2 (read by fix shardlow/rot)
+  static constexpr double DEFAULT_INERTIA = 0.4;    // solid sphere
+  double inertia_factor() const { return inertia; }
+
  protected:
   double lambda;       // prediction weight of the new velocity
   double inertia;      // I = inertia * m * R^2

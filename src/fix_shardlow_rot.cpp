@@ -27,12 +27,15 @@
 
 #include "fix_shardlow_rot.h"
 
+#include "fix_mvv_rot.h"
+
 #include "dpdrot_box.h"
 
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_nve_sphere.h"
 #include "force.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -57,8 +60,23 @@ static inline void add_image_velocity(const double *h_rate, const int n0, const 
   u[2] += sign * (n2 * h_rate[2]);
 }
 
+/* the inertia factor k (I = k m R^2) with which an integrator fix moves the spins, 0 for
+   integrators this fix does not know. Fix nve/sphere keeps its factor (0.4, disc 0.5)
+   protected; a derived class may form a pointer to it. */
+namespace {
+struct NVESphereInertia : FixNVESphere {
+  static double of(const FixNVESphere *fix) { return fix->*(&NVESphereInertia::inertia); }
+};
+double spin_inertia_factor(const Fix *fix)
+{
+  if (auto mvv = dynamic_cast<const FixMVVRot *>(fix)) return mvv->inertia_factor();
+  if (auto nve = dynamic_cast<const FixNVESphere *>(fix)) return NVESphereInertia::of(nve);
+  return 0.0;
+}
+}    // namespace
+
 FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), inertia(0.4), coeffs(), list(nullptr),
+    Fix(lmp, narg, arg), inertia(FixMVVRot::DEFAULT_INERTIA), coeffs(), list(nullptr),
     built_at(-1), ghost_pairs(false), canonical_by_array(true), ncell{1, 1, 1},
     ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
 {
@@ -69,6 +87,7 @@ FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
       inertia = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(inertia > 0.0))
         error->all(FLERR, "Fix shardlow/rot inertia factor must be > 0, got {}", arg[iarg + 1]);
+      inertia_arg = arg[iarg + 1];
       iarg += 2;
     } else {
       error->all(FLERR, "Unknown fix shardlow/rot keyword: {}", arg[iarg]);
@@ -107,6 +126,7 @@ void FixShardlowRot::init()
       error->all(FLERR, "Fix shardlow/rot must be defined before the integrator fix {} ({})",
                  ifix->id, ifix->style);
   }
+  resolve_inertia();
 
   noise = DPDRot::PairNoise(static_cast<uint32_t>(coeffs.seed), DPDRot::STREAM_PAIR_UPDATE);
   ghost_pairs = comm->nprocs > 1;
@@ -126,6 +146,33 @@ void FixShardlowRot::init()
     comm->cutghostuser = need;
     if (comm->me == 0)
       utils::logmesg(lmp, "Fix shardlow/rot: ghost cutoff raised to {:.6g}\n", need);
+  }
+}
+
+/* one inertia factor for the spins: the integrators' (fix mvv/rot's inertia keyword, fix
+   nve/sphere's 0.4, or 0.5 with disc); an inertia keyword here may only repeat it, and
+   is the factor used under integrators this fix does not know */
+void FixShardlowRot::resolve_inertia()
+{
+  inertia = inertia_arg.empty() ? FixMVVRot::DEFAULT_INERTIA
+                                : utils::numeric(FLERR, inertia_arg, false, lmp);
+  const Fix *source = nullptr;
+  for (auto &ifix : modify->get_fix_list()) {
+    const double k = ifix->time_integrate ? spin_inertia_factor(ifix) : 0.0;
+    if (k <= 0.0) continue;
+    if (!source) {
+      source = ifix;
+      if (inertia_arg.empty()) inertia = k;
+    }
+    if (k == inertia) continue;
+    if (!inertia_arg.empty())
+      error->all(FLERR,
+                 "Fix shardlow/rot inertia {} does not match the inertia factor {} of fix {} "
+                 "({}): give both the same factor, or drop the keyword to use the integrator's",
+                 inertia_arg, k, ifix->id, ifix->style);
+    error->all(FLERR,
+               "Fix shardlow/rot: fixes {} and {} integrate spins with different inertia "
+               "factors {} and {}, and this fix has one", source->id, ifix->id, inertia, k);
   }
 }
 

@@ -19,6 +19,7 @@ FixStyle(shardlow/rot,FixShardlowRot);
 #include "dpd_rot_shardlow.h"
 
 #include <cstdint>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -66,7 +67,8 @@ class FixShardlowRot : public Fix {
 
   static constexpr int SWEEP_STRIDE = 16;    // interleaving of a cell's pairs
 
-  double inertia;                 // I = inertia m R^2
+  double inertia;                 // I = inertia m R^2, the integrator's factor (init)
+  std::string inertia_arg;        // the inertia keyword's value, empty if not given
   PairDPDRot::View coeffs;        // of the pair style, from init
   class NeighList *list;
   bigint built_at;                // neighbor build the sweep list belongs to
@@ -97,6 +99,7 @@ class FixShardlowRot : public Fix {
   double cell_min;                // smallest cell side: cutoff + skin
 
   void check_setup();
+  void resolve_inertia();
   double required_ghost_cutoff() const;
   int cell_count(double width) const;
   // build_sweep() in steps: the atoms' canonical copies and inverse masses, the candidate

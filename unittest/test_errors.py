@@ -143,6 +143,16 @@ CASES = [
     ("shardlow_inertia_zero", ROT_OK + "fix s all shardlow/rot inertia 0\n",
      "inertia factor must be > 0, got 0"),
     ("shardlow_inertia_missing", ROT_OK + "fix s all shardlow/rot inertia\n", "missing argument"),
+    # one inertia factor: the integrators'; the keyword may only repeat it
+    ("shardlow_inertia_mismatch_mvv", ROT_OK + "fix s all shardlow/rot inertia 0.5\n"
+     "fix 1 all mvv/rot\n", "Fix shardlow/rot inertia 0.5 does not match the inertia factor 0.4 "
+     "of fix 1 (mvv/rot)"),
+    ("shardlow_inertia_mismatch_nve_sphere", ROT_OK + "fix s all shardlow/rot inertia 0.5\n"
+     "fix 1 all nve/sphere\n", "inertia 0.5 does not match the inertia factor 0.4 of fix 1 "
+     "(nve/sphere)"),
+    ("shardlow_integrators_disagree", ROT_OK + "group a type 1\ngroup b type 2\n"
+     "fix s all shardlow/rot\nfix 1 a mvv/rot inertia 0.5\nfix 2 b nve/sphere\n",
+     "fixes 1 and 2 integrate spins with different inertia factors 0.5 and 0.4"),
     ("shardlow_multi_neighbor_on_ranks", ROT_OK + "neighbor 0.3 multi\nfix s all shardlow/rot\n"
      "fix 1 all nve/sphere\n", "needs neighbor style bin", 2),
     ("shardlow_box_too_small", box(L=2.5) + ROT + ROT_COEFF + "fix s all shardlow/rot\n"
