@@ -124,7 +124,8 @@ Vector3d vec(const double *v) { return Vector3d(v[0], v[1], v[2]); }
 
 }    // namespace
 
-// 1. Kernel == paper's matrix form for every specialisation, on random inputs.
+// 1. Kernel == paper's matrix form for every specialisation, on random inputs, with the
+// kind the pair style picks from the coefficients.
 TEST(Kernel, MatchesPaperMatrixForm)
 {
   std::mt19937_64 gen(12345);
@@ -135,29 +136,41 @@ TEST(Kernel, MatchesPaperMatrixForm)
       for (const bool shear : {false, true})
         for (int trial = 0; trial < 200; trial++) {
           Case k = random_case(gen, s, shear);
-          if (cons != CONS_EXP) {
-            k.c.b = 0.0;
-            k.c.finalize(1.0);
-          }
+          if (cons == CONS_NONE) k.c.a = 0.0;
+          if (cons != CONS_EXP) k.c.b = 0.0;
+          k.c.finalize(1.0);
+          const Kind kind = Kind::of(k.c);
+          ASSERT_EQ(kind.cons, cons);
+          ASSERT_EQ(kind.env, env);
+          ASSERT_EQ(kind.shear, shear);
           const PairState p = kernel_state(k);
           PairResult res;
-          evaluate_pair_kind<true>(Kind{cons, env, shear}, k.c, p, res);
+          evaluate_pair_kind<true>(kind, k.c, p, res);
           const Reference ref = paper_matrix_form(k, cons);
           ASSERT_LT(rel_err(vec(res.f), ref.f), 1e-12) << "cons " << cons << " s " << s;
           if (shear) {
             ASSERT_LT(rel_err(vec(res.ti), ref.ti), 1e-12);
             ASSERT_LT(rel_err(vec(res.tj), ref.tj), 1e-12);
           } else {
-            // standard DPD: central force only, no torque
-            ASSERT_LT(ref.f.cross(k.del).norm(), 1e-10 * std::max(1.0, ref.f.norm()));
-            ASSERT_LT(ref.ti.norm(), 1e-10 * std::max(1.0, ref.f.norm()));
+            // standard DPD: the specialisation without shear computes a central force,
+            // the one the general kernel (pow envelope, shear terms) gives with gammaS = 0,
+            // whose torques vanish
+            const double fmax = std::max(1.0, vec(res.f).norm());
+            ASSERT_LT(vec(res.f).cross(k.del).norm(), 1e-12 * k.del.norm() * fmax);
+            PairResult general;
+            evaluate_pair_kind<true>(Kind{cons, ENV_GENERAL, true}, k.c, p, general);
+            ASSERT_LT(rel_err(vec(res.f), vec(general.f)), 1e-13);
+            ASSERT_EQ(res.energy, general.energy);
+            ASSERT_EQ(vec(general.ti).norm(), 0.0);
+            ASSERT_EQ(vec(general.tj).norm(), 0.0);
           }
         }
 }
 
-// The kernel's unit-variance noise reproduces the covariance of the paper's Wiener
-// form: <F~ F~^T> dt = f^2 [sigmaC^2 ee + sigmaS^2 (1 - ee)]. Monte Carlo with a
-// tolerance of 5 standard errors.
+// The covariance of the kernel's random force, with the pair noise, is that of the
+// paper's Wiener form: <F~ F~^T> dt = f^2 [sigmaC^2 ee + sigmaS^2 (1 - ee)], with
+// sigma^2 = 2 kT gamma; its mean vanishes. Monte Carlo over timesteps, for both noise
+// kinds, with a tolerance of 5 standard errors.
 TEST(Kernel, WienerFormCovariance)
 {
   std::mt19937_64 gen(777);
@@ -166,26 +179,41 @@ TEST(Kernel, WienerFormCovariance)
   k.wi.setZero();
   k.wj.setZero();
   k.c.a = 0.0;
-  k.c.finalize(1.0);
-  std::normal_distribution<double> g(0.0, 1.0);
-  const int n = 200000;
-  Matrix3d cov = Matrix3d::Zero();
-  for (int t = 0; t < n; t++) {
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) k.dW(a, b) = g(gen) * std::sqrt(k.dt);
-    const Vector3d F = paper_matrix_form(k, CONS_NONE).f;
-    cov += F * F.transpose() * k.dt;
-  }
-  cov /= n;
+  const double kT = 1.7;
+  k.c.finalize(kT);
+  const Kind kind = Kind::of(k.c);
   const double r = k.del.norm();
   const Vector3d e = k.del / r;
   const double env = std::pow(1.0 - r / k.c.rc, k.c.s);
   const Matrix3d P = e * e.transpose();
-  const Matrix3d expect = env * env *
-      (2.0 * k.c.gammaC * P + 2.0 * k.c.gammaS * (Matrix3d::Identity() - P));
-  // each entry's standard error is at most sqrt(2/n) times the largest variance
-  const double tol = 5.0 * std::sqrt(2.0 / n) * expect.diagonal().maxCoeff();
-  EXPECT_LT((cov - expect).cwiseAbs().maxCoeff(), tol);
+  const Matrix3d expect = env * env * 2.0 * kT *
+      (k.c.gammaC * P + k.c.gammaS * (Matrix3d::Identity() - P));
+  const int n = 200000;
+  for (int noise_kind : {int(NOISE_GAUSSIAN), int(NOISE_UNIFORM)}) {
+    PairNoise noise(2024);
+    PairState p = kernel_state(k);
+    Matrix3d cov = Matrix3d::Zero();
+    Vector3d mean = Vector3d::Zero();
+    for (int t = 0; t < n; t++) {
+      if (noise_kind == NOISE_GAUSSIAN)
+        noise.draw<NOISE_GAUSSIAN, true>(t, 17, 4711, p.xi_par, p.xi);
+      else
+        noise.draw<NOISE_UNIFORM, true>(t, 17, 4711, p.xi_par, p.xi);
+      PairResult res;
+      evaluate_pair_kind<false>(kind, k.c, p, res);
+      const Vector3d F = vec(res.f);
+      cov += F * F.transpose() * k.dt;
+      mean += F * std::sqrt(k.dt);
+    }
+    cov /= n;
+    mean /= n;
+    // each entry's standard error is at most sqrt(2/n) times the largest variance (the
+    // fourth moment of the uniform noise is smaller than the Gaussian's)
+    const double var_max = expect.diagonal().maxCoeff();
+    EXPECT_LT((cov - expect).cwiseAbs().maxCoeff(), 5.0 * std::sqrt(2.0 / n) * var_max)
+        << "noise kind " << noise_kind << "\n" << cov << "\n" << expect;
+    EXPECT_LT(mean.cwiseAbs().maxCoeff(), 5.0 * std::sqrt(var_max / n)) << noise_kind;
+  }
 }
 
 // 2. Pair antisymmetry with the real noise: F_ji = -F_ij; torque identity
