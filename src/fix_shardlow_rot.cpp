@@ -76,7 +76,7 @@ double spin_inertia_factor(const Fix *fix)
 }    // namespace
 
 FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), inertia(FixMVVRot::DEFAULT_INERTIA), coeffs(), list(nullptr),
+    Fix(lmp, narg, arg), inertia(FixMVVRot::DEFAULT_INERTIA), pair_view(), list(nullptr),
     built_at(-1), ghost_pairs(false), canonical_by_array(true), ncell{1, 1, 1},
     ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
 {
@@ -114,7 +114,7 @@ void FixShardlowRot::init()
   // the pair style (initialised just before) keeps the conservative forces, this fix
   // takes the friction and noise
   pair->use_conservative_only();
-  coeffs = pair->view();
+  pair_view = pair->view();
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Fix shardlow/rot requires ghost velocities: use comm_modify vel yes");
 
@@ -128,7 +128,7 @@ void FixShardlowRot::init()
   }
   resolve_inertia();
 
-  noise = DPDRot::PairNoise(static_cast<uint32_t>(coeffs.seed), DPDRot::STREAM_PAIR_UPDATE);
+  noise = DPDRot::PairNoise(static_cast<uint32_t>(pair_view.seed), DPDRot::STREAM_PAIR_UPDATE);
   ghost_pairs = comm->nprocs > 1;
   // LAMMPS builds lists with ghost pairs only from standard bins
   if (ghost_pairs && neighbor->style != Neighbor::BIN)
@@ -355,8 +355,8 @@ void FixShardlowRot::collect_pairs(std::vector<size_t> &order)
       // the ghost list holds each pair once with j > i; the half list of one rank too,
       // except that without newton a pair across the boundary appears from both sides
       if (ghost_pairs ? j0 <= i0 : (!newton_pair && j0 >= nlocal && tag[j0] < tag[i0])) continue;
-      const DPDRot::Kind kind = coeffs.kind(type[i0], type[j0]);
-      const DPDRot::PairCoeffs &c = coeffs.coeff(type[i0], type[j0]);
+      const DPDRot::Kind kind = pair_view.kind(type[i0], type[j0]);
+      const DPDRot::PairCoeffs &c = pair_view.coeff(type[i0], type[j0]);
       if (c.gammaC <= 0.0 && !kind.shear) continue;
       int q[3];
       if (!pair_cell(x[i0], x[j0], lo, hi, q)) continue;
@@ -500,7 +500,7 @@ void FixShardlowRot::prepare_active(double dt)
     active_begin[colour + 1] = n;
   }
 
-  const double kT = coeffs.kT;
+  const double kT = pair_view.kT;
   const uint64_t step = static_cast<uint64_t>(update->ntimestep);
   DPDRot::PairState ps;
   for (int a = 0; a < n; a++) {

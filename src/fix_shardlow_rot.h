@@ -69,7 +69,7 @@ class FixShardlowRot : public Fix {
 
   double inertia;                 // I = inertia m R^2, the integrator's factor (init)
   std::string inertia_arg;        // the inertia keyword's value, empty if not given
-  PairDPDRot::View coeffs;        // of the pair style, from init
+  PairDPDRot::View pair_view;     // coefficients, kT, seed of the pair style (init)
   class NeighList *list;
   bigint built_at;                // neighbor build the sweep list belongs to
   std::vector<SweepPair> sweep;
