@@ -76,18 +76,17 @@ double spin_inertia_factor(const Fix *fix)
 }    // namespace
 
 FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), inertia(FixMVVRot::DEFAULT_INERTIA), pair_view(), list(nullptr),
-    built_at(-1), ghost_pairs(false), canonical_by_array(true), ncell{1, 1, 1},
+    Fix(lmp, narg, arg), inertia(FixMVVRot::DEFAULT_INERTIA), inertia_keyword(0.0), pair_view(),
+    list(nullptr), built_at(-1), ghost_pairs(false), canonical_by_array(true), ncell{1, 1, 1},
     ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
 {
   int iarg = 3;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "inertia") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix shardlow/rot inertia", error);
-      inertia = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(inertia > 0.0))
+      inertia_keyword = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(inertia_keyword > 0.0))
         error->all(FLERR, "Fix shardlow/rot inertia factor must be > 0, got {}", arg[iarg + 1]);
-      inertia_arg = arg[iarg + 1];
       iarg += 2;
     } else {
       error->all(FLERR, "Unknown fix shardlow/rot keyword: {}", arg[iarg]);
@@ -154,22 +153,21 @@ void FixShardlowRot::init()
    is the factor used under integrators this fix does not know */
 void FixShardlowRot::resolve_inertia()
 {
-  inertia = inertia_arg.empty() ? FixMVVRot::DEFAULT_INERTIA
-                                : utils::numeric(FLERR, inertia_arg, false, lmp);
+  inertia = inertia_keyword > 0.0 ? inertia_keyword : FixMVVRot::DEFAULT_INERTIA;
   const Fix *source = nullptr;
   for (auto &ifix : modify->get_fix_list()) {
     const double k = ifix->time_integrate ? spin_inertia_factor(ifix) : 0.0;
     if (k <= 0.0) continue;
     if (!source) {
       source = ifix;
-      if (inertia_arg.empty()) inertia = k;
+      if (!(inertia_keyword > 0.0)) inertia = k;
     }
     if (k == inertia) continue;
-    if (!inertia_arg.empty())
+    if (inertia_keyword > 0.0)
       error->all(FLERR,
                  "Fix shardlow/rot inertia {} does not match the inertia factor {} of fix {} "
                  "({}): give both the same factor, or drop the keyword to use the integrator's",
-                 inertia_arg, k, ifix->id, ifix->style);
+                 inertia_keyword, k, ifix->id, ifix->style);
     error->all(FLERR,
                "Fix shardlow/rot: fixes {} and {} integrate spins with different inertia "
                "factors {} and {}, and this fix has one", source->id, ifix->id, inertia, k);

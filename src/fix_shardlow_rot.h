@@ -19,7 +19,6 @@ FixStyle(shardlow/rot,FixShardlowRot);
 #include "dpd_rot_shardlow.h"
 
 #include <cstdint>
-#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -68,7 +67,7 @@ class FixShardlowRot : public Fix {
   static constexpr int SWEEP_STRIDE = 16;    // interleaving of a cell's pairs
 
   double inertia;                 // I = inertia m R^2, the integrator's factor (init)
-  std::string inertia_arg;        // the inertia keyword's value, empty if not given
+  double inertia_keyword;         // the inertia keyword's factor, 0 if not given
   PairDPDRot::View pair_view;     // coefficients, kT, seed of the pair style (init)
   class NeighList *list;
   bigint built_at;                // neighbor build the sweep list belongs to

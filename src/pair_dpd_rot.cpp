@@ -281,7 +281,7 @@ void PairDPDRot::coeffs_to_kernel(int i, int j)
   c.gammaS = gammaS[i][j];
   c.s = sexp[i][j];
   c.rc = cut[i][j];
-  c.finalize(view().kT);
+  c.finalize(kT());
   coeffs[i * ntp1 + j] = coeffs[j * ntp1 + i] = c;
   kinds[i * ntp1 + j] = kinds[j * ntp1 + i] = DPDRot::Kind::of(c);
 }
@@ -319,9 +319,14 @@ bool PairDPDRot::any_shear() const
    kT = boltz T, as stock pair_style dpd: T is in the unit system's temperature units
 ------------------------------------------------------------------------- */
 
+double PairDPDRot::kT() const
+{
+  return force->boltz * temperature;
+}
+
 PairDPDRot::View PairDPDRot::view() const
 {
-  return {coeffs.data(), kinds.data(), coeff_stride, force->boltz * temperature, seed};
+  return {coeffs.data(), kinds.data(), coeff_stride, kT(), seed};
 }
 
 /* ---------------------------------------------------------------------- */

@@ -90,6 +90,7 @@ class PairDPDRot : public Pair {
   bool box_checked;
   bool conservative_only = false;    // fix shardlow/rot handles friction and noise
 
+  double kT() const;
   void allocate();
   void coeffs_to_kernel(int i, int j);
   void check_periodic_images();
