@@ -1,0 +1,87 @@
+"""The parameter files in potentials/ and dpdrot.params, which reads them for Python: the
+shipped set's header states no values (so it cannot drift from them), and what params
+reads is what LAMMPS reads."""
+
+import re
+
+import numpy as np
+import pytest
+
+from dpdrot import parse_thermo, run_deck
+from dpdrot import params
+from dpdrot.params import PROVISIONAL_SET, SHIPPED_SET, STANDARD_SET
+
+# a claim of a value: "name = 1.2", "a = 600", "rc 1.32"-like numbers after '=' or ':'
+CLAIM = re.compile(r"[=:]\s*[-+]?\d")
+
+
+@pytest.mark.parametrize("path", [SHIPPED_SET, STANDARD_SET, PROVISIONAL_SET],
+                         ids=lambda p: p.name)
+def test_comment_lines_state_no_values(path):
+    # values and their sources stand on the command lines; a comment-only line that said
+    # "a_cs = 600" could drift from the line that sets it (as the old header did)
+    for n, line in enumerate(path.read_text().splitlines(), 1):
+        if line.lstrip().startswith("#"):
+            assert not CLAIM.search(line), f"{path.name}:{n} states a value: {line}"
+
+
+def test_every_value_line_names_its_source():
+    # in the shipped set every variable but the two switches says where it comes from
+    for line in SHIPPED_SET.read_text().splitlines():
+        if line.startswith("variable") and line.split()[1] not in ("seed", "shear"):
+            assert re.search(r"#\s*(published|calibrated|conventional|measured|solvent|the same)",
+                             line), line
+
+
+def test_params_reads_the_shipped_values():
+    # the module constants are the file's values, not copies of them
+    table = params.shipped_variables()
+    assert params.R_COLLOID == table["R_colloid"] and params.M_COLLOID == table["m_colloid"]
+    assert params.KT == table["T"] and params.ETA_S == table["eta_s"]
+    assert params.ETA_S_STANDARD == table["eta_s_standard"]
+    # override semantics of index variables: the first definition wins
+    assert params.value("shear", STANDARD_SET) == 0.0
+    assert params.colloid_volume() == pytest.approx(4 / 3 * np.pi * params.R_COLLOID**3)
+
+
+def test_pair_lines_substitute_every_variable():
+    for path in (SHIPPED_SET, PROVISIONAL_SET):
+        text = params.pair_lines(path)
+        assert "$" not in text and "v_" not in text
+    standard = params.coefficients(STANDARD_SET)
+    assert standard and all(c["gammaS"] == 0.0 for c in standard.values())
+    assert params.pair_lines(seed=99).splitlines()[0].split()[-1] == "99"
+
+
+def test_lammps_reads_what_params_reads(build, tmp_path):
+    # write_coeff gives the coefficients as LAMMPS holds them after including each set;
+    # print gives the variables: both must equal what dpdrot.params parsed
+    for path in (SHIPPED_SET, STANDARD_SET, PROVISIONAL_SET):
+        out = tmp_path / path.stem
+        proc = run_deck(f"""plugin load {build.plugin}
+units lj
+atom_style sphere
+atom_modify map array
+comm_modify vel yes
+region box block 0 10 0 10 0 10
+create_box 2 box
+create_atoms 1 single 1 1 1
+create_atoms 2 single 5 5 5
+variable potentials index {path.parent}
+include {path}
+write_coeff coefficients.lmp
+variable rmax equal radius[2]
+variable mass2 equal mass[2]
+thermo_style custom step v_R_colloid v_rmax v_mass2
+thermo_modify format float %.15g
+run 0
+""", out)
+        got = params.coefficients(out / "coefficients.lmp")
+        want = params.coefficients(path)
+        assert set(got) == set(want)
+        for key in want:
+            for name, v in want[key].items():
+                assert got[key][name] == pytest.approx(v, rel=1e-12), (path.name, key, name)
+        th = parse_thermo(proc.stdout)[-1]
+        assert th["v_rmax"][0] == pytest.approx(params.value("R_colloid", path), rel=1e-12)
+        assert th["v_mass2"][0] == pytest.approx(params.value("m_colloid", path), rel=1e-12)
