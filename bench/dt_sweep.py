@@ -35,7 +35,7 @@ LABELS = {"c_ts": "solvent trans", "c_rs": "solvent rot", "c_tc": "colloid trans
 def deck(build, integrator, dt, sim_time):
     nsteps = int(round(sim_time / dt))
     every = max(1, int(round(0.01 / dt)))
-    return mixture(build.plugin, L=7.0, ncol=26) + f"""
+    return mixture(L=7.0, ncol=26) + f"""
 fix 1 all {integrator}
 {GROUP_TEMPERATURES}timestep {dt}
 thermo {every * 10}

@@ -69,7 +69,7 @@ run 4000
         t, r = block_average(th["Temp"][1:], 10), block_average(th["c_rs"][1:], 10)
         lines.append(f"noise {noise:8s} solvent dt 0.005: kT {t}, spin kT {r}")
         pairs = MIXTURE_PAIRS.replace("34387\n", f"34387 noise {noise}\n", 1)
-        th = parse_thermo(run_deck(mixture(build.plugin, pairs=pairs) + GROUP_TEMPERATURES + """fix 1 all nve/sphere
+        th = parse_thermo(run_deck(mixture(pairs=pairs) + GROUP_TEMPERATURES + """fix 1 all nve/sphere
 thermo_style custom step c_ts c_rs c_tc c_rc
 timestep 0.0001
 run 5000

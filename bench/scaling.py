@@ -25,17 +25,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from dpdrot import Build, loop_times, run_deck  # noqa: E402
 from dpdrot.decks import (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, overlay_pairs,  # noqa: E402
-                          solvent_box, sorted_startup)
+                          solvent_box, sorted_startup, suspension as build_suspension)
+from dpdrot.params import pair_lines, solvent_pair  # noqa: E402
 
-SOLVENT_PAIR = "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
+SOLVENT_PAIR = solvent_pair(seed=2981)
 
 
 # the same interactions in one style and in two (calibrated set, potentials/suspension.lmp)
-CALIBRATED_FUSED = """pair_style dpd/rot 1.0 1.0 34387
-pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
-pair_coeff 1 2 350.0 500 1800 0.25 1.33 exp 3.0
-pair_coeff 2 2 1500.0 0.045 0.045 0.25 2.05 exp 1.0
-"""
+CALIBRATED_FUSED = pair_lines()
 CALIBRATED_OVERLAY = overlay_pairs(CALIBRATED_FUSED)
 # standard DPD (s = 1, no rotation) for the size series: how LAMMPS's own pair style scales
 STOCK_PAIR = "pair_style dpd 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5\n"
@@ -49,29 +46,10 @@ def solvent(plugin, L, steps, pair=SOLVENT_PAIR):
             + sorted_startup(100) + f"run {steps}\n")
 
 
-def suspension(plugin, pairs, steps, L=12.0, phi=0.3):
-    ncol = int(round(phi * L**3 / (4 / 3 * np.pi * 0.98**3)))
-    return f"""plugin load {plugin}
-units lj
-atom_style sphere
-comm_modify vel yes
-lattice sc {ncol / L**3}
-region box block 0 {L} 0 {L} 0 {L} units box
-create_box 2 box
-create_atoms 2 random {ncol} 4711 NULL overlap 1.96 maxtry 5000
-lattice none 1.0
-create_atoms 1 random {int(3 * L**3)} 8117 NULL
-group sol type 1
-group col type 2
-set type 1 diameter 0.54
-set type 1 mass 1.0
-set type 2 diameter 1.96
-set type 2 mass 10.0
-{pairs}neighbor 0.3 bin
-neigh_modify every 1 delay 0 check yes
-delete_atoms overlap 0.9 sol col
-velocity all create 1.0 2357 loop geom
-fix 1 all nve/sphere
+def suspension(pairs, steps, L=12.0, phi=0.3, set_file="suspension.lmp"):
+    """The builder's suspension of a set (the pair style replaced by pairs), then a short
+    and a timed run with fix nve/sphere."""
+    return build_suspension(L=L, phi=phi, set_file=set_file, pairs=pairs) + f"""fix 1 all nve/sphere
 timestep 0.0001
 thermo {steps}
 run 100
@@ -139,14 +117,14 @@ def main():
     # fused and overlay alternate within one process (the pair style is redefined before
     # each run) on the same suspension; the median of the per-round ratios
     want = lambda part: args.only in (None, part)
-    pair_sets = (("provisional set", (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY)),
-                 ("calibrated set", (CALIBRATED_FUSED, CALIBRATED_OVERLAY)))
-    for name, (fused, overlay) in pair_sets if want("fused") else ():
+    pair_sets = (("provisional set", "provisional.lmp", (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY)),
+                 ("calibrated set", "suspension.lmp", (CALIBRATED_FUSED, CALIBRATED_OVERLAY)))
+    for name, set_file, (fused, overlay) in pair_sets if want("fused") else ():
         steps, rounds = 1000, 2 * args.repeats + 1
-        text = (suspension(build.plugin, fused, steps)
+        text = (suspension(fused, steps, set_file=set_file)
                 + f"{overlay}run {steps}\n{fused}run {steps}\n" * rounds)
         loops = loop_times(run_deck(text, out / f"fused_{name.split()[0]}").stdout)
-        loops = loops[2:]    # after the deck's warm-up and first fused run
+        loops = loops[-2 * rounds:]    # after the build, the warm-up and the first fused run
         t_over, t_fused = np.array(loops[0::2]), np.array(loops[1::2])
         ratio = t_over / t_fused
         lines.append(f"fused dpd/rot exp b vs hybrid/overlay, phi = 0.3, L = 12, {name}: "

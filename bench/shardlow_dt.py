@@ -33,10 +33,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from dpdrot import Build, LammpsError, block_average, loop_times, parse_thermo, run_deck  # noqa: E402
-from dpdrot.decks import GROUP_TEMPERATURES, MIXTURE_PAIRS, mixture  # noqa: E402
+from dpdrot.decks import GROUP_TEMPERATURES, MIXTURE_PAIRS, mixture, suspension  # noqa: E402
 from dpdrot.solvent import rpf  # noqa: E402
 
-VARS = dict(potentials=REPO / "potentials", examples=REPO / "examples")
 INTEGRATORS = {"nve/sphere": "fix 1 all nve/sphere\n",
                "mvv/rot": "fix 1 all mvv/rot\n",
                "mvv/rot-0.65": "fix 1 all mvv/rot lambda 0.65\n",
@@ -52,19 +51,9 @@ VISC_DTS = (0.001, 0.002, 0.005)
 def build_data(build, out, setup, L, phi):
     out.mkdir(parents=True, exist_ok=True)
     if setup == "calibrated":
-        run_deck(f"""include {REPO}/examples/common/suspension_init.lmp
-variable L index {L}
-variable phi index {phi}
-include {REPO}/examples/common/suspension.lmp
-write_data start.data nocoeff
-""", out, variables=VARS)
+        run_deck(suspension(L=L, phi=phi) + "write_data start.data nocoeff\n", out)
     else:
-        run_deck(mixture(build.plugin, L=L, ncol=10) + """neighbor 0.3 bin
-fix 1 all nve/limit 0.005
-timestep 0.0002
-run 2000
-write_data start.data nocoeff
-""", out)
+        run_deck(mixture(L=L, ncol=10) + "write_data start.data nocoeff\n", out)
     return out / "start.data"
 
 

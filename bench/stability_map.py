@@ -19,7 +19,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
 
 from dpdrot import Build, parse_thermo, run_deck  # noqa: E402
-from dpdrot.decks import mixture  # noqa: E402
+from dpdrot.decks import MIXTURE_PAIRS, mixture  # noqa: E402
 
 DTS = {"mvv/rot": [1e-4, 2e-4, 3e-4, 5e-4],
        "shardlow/rot": [1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 5e-3]}
@@ -28,13 +28,12 @@ INERTIA = [0.1, 0.4, 1.0]
 
 
 def deck(build, integrator, dt, gammaS, k, sim_time):
-    pairs = f"""pair_style dpd/rot 1.0 1.0 34387
-pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
-pair_coeff 1 2 30.0 500 {gammaS} 0.25 1.6 exp 3.0
-pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
-"""
+    # the provisional set with the colloid-solvent gammaS replaced
+    cs = next(l for l in MIXTURE_PAIRS.splitlines() if l.startswith("pair_coeff 1 2 "))
+    w = cs.split()
+    pairs = MIXTURE_PAIRS.replace(cs, " ".join(w[:5] + [f"{gammaS:g}"] + w[6:]))
     every = max(1, int(round(0.01 / dt)))
-    return mixture(build.plugin, L=7.0, ncol=26, pairs=pairs) + f"""
+    return mixture(L=7.0, ncol=26, pairs=pairs) + f"""
 {"fix 0 all shardlow/rot inertia " + str(k) if integrator == "shardlow/rot" else ""}
 fix 1 all mvv/rot inertia {k}
 compute ts sol temp

@@ -1,15 +1,20 @@
-"""pytest setup: the DPD-ROT Python package and the build under test."""
+"""pytest setup: the DPD-ROT Python package, the build under test, and the helpers that
+several test files share (tests import them from here, never from another test)."""
 
+import os
+import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
 
-from dpdrot import Build, run_deck  # noqa: E402
-from dpdrot.decks import mixture  # noqa: E402
+from dpdrot import Build, parse_thermo, run_deck  # noqa: E402
+from dpdrot.decks import PROVISIONAL, mixture  # noqa: E402
+from dpdrot.params import INERTIA_FACTOR  # noqa: E402
 
 
 @pytest.fixture(scope="session")
@@ -22,5 +27,63 @@ def mixture_data(build, tmp_path_factory):
     """One serial run writes the starting state, so every variant starts identically
     (random insertion with overlap checks depends on the decomposition)."""
     path = tmp_path_factory.mktemp("mixture")
-    run_deck(mixture(build.plugin) + "write_data mixture.data nocoeff\n", path)
+    run_deck(mixture() + "write_data mixture.data nocoeff\n", path)
     return path / "mixture.data"
+
+
+def run_example(name, tmp_path, mode="quick", nprocs="2", timeout=900):
+    """Run examples/<name>/run.sh into tmp_path; its screen output (the comparison)."""
+    env = dict(os.environ, DPDROT_OUT=str(tmp_path))
+    proc = subprocess.run(["bash", str(REPO / f"examples/{name}/run.sh"), mode, nprocs],
+                          env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                          timeout=timeout)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    print(proc.stdout)
+    return proc.stdout
+
+
+def open_cluster_deck(plugin, integrator):
+    """A non-periodic cluster of solvent and three colloids with net rotation."""
+    return f"""plugin load {plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+boundary s s s
+region box block -4 4 -4 4 -4 4
+create_box 2 box
+region ball sphere 0 0 0 2.8
+create_atoms 2 random 3 99 ball overlap 2.0 maxtry 1000
+create_atoms 1 random 240 2024 ball
+group sol type 1
+group col type 2
+{PROVISIONAL}velocity all create 1.0 4928 loop geom rot no mom yes
+velocity all ramp vy -1.0 1.0 x -2.8 2.8 sum yes
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+delete_atoms overlap 0.9 sol col
+compute w all property/atom omegax omegay omegaz
+variable lx atom mass*(y*vz-z*vy)+{INERTIA_FACTOR}*mass*radius*radius*c_w[1]
+variable ly atom mass*(z*vx-x*vz)+{INERTIA_FACTOR}*mass*radius*radius*c_w[2]
+variable lz atom mass*(x*vy-y*vx)+{INERTIA_FACTOR}*mass*radius*radius*c_w[3]
+variable ox atom mass*(y*vz-z*vy)
+compute L all reduce sum v_lx v_ly v_lz v_ox
+fix 1 all {integrator}
+timestep 0.0002
+thermo_style custom step c_L[1] c_L[2] c_L[3] c_L[4]
+thermo_modify format float %.17g norm no
+thermo 100
+run 1000
+"""
+
+
+def check_angular_momentum(build, tmp_path, integrator):
+    # non-periodic box: orbital (m r x v) plus spin (I omega, I = 0.4 m R^2) is conserved
+    th = parse_thermo(run_deck(open_cluster_deck(build.plugin, integrator), tmp_path).stdout)[-1]
+    L = np.stack([th["c_L[1]"], th["c_L[2]"], th["c_L[3]"]], axis=1)
+    scale = np.linalg.norm(L[0])
+    assert scale > 1.0    # the cluster does carry angular momentum
+    rel = np.abs(L - L[0]).max() / scale
+    print(f"\nMEASURED angular momentum drift ({integrator}), relative: {rel:.2e} of |L| = {scale:.3g}")
+    assert rel < 1e-10, rel
+    # and spin really is exchanged: the orbital part alone changes
+    assert np.ptp(th["c_L[4]"]) > 1e-6 * scale

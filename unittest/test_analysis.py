@@ -94,7 +94,7 @@ def test_local_shear_rate_and_stress():
 
 
 def test_fix_output_readers(tmp_path):
-    from dpdrot.runner import read_ave_chunk, read_ave_time
+    from dpdrot.readers import read_ave_chunk, read_ave_time
     (tmp_path / "t.dat").write_text("# Time-averaged data for fix a\n# TimeStep c_x c_y\n"
                                     "100 1.5 2\n200 2.5 3\n")
     names, data = read_ave_time(tmp_path / "t.dat")
@@ -156,7 +156,8 @@ def test_plane_pair_distribution_of_ideal_gas_and_of_a_lattice():
 
 
 def test_empirical_viscosities_and_lees_edwards_estimate():
-    from dpdrot.rheology import EMPIRICAL, bicerano, lees_edwards_viscosity, ratio_error
+    from dpdrot.rheology import EMPIRICAL, bicerano, lees_edwards_viscosity
+    from dpdrot.stats import ratio_error
     # every empirical law starts with Einstein's 1 + 2.5 phi (Bicerano's with 1.6 / 0.65)
     phi = 1e-4
     for name, fn in EMPIRICAL.items():

@@ -5,9 +5,8 @@ dpd/rot ... exp b path, and input errors."""
 import numpy as np
 import pytest
 
-from dpdrot import parse_thermo, read_pair_table, run_deck
-from dpdrot.decks import (MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, dump_positions, mixture,
-                          read_last_dump)
+from dpdrot import parse_thermo, read_last_dump, read_pair_table, run_deck
+from dpdrot.decks import MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, dump_positions, mixture
 
 A, B, RC = 30.0, 3.0, 1.6
 
@@ -82,7 +81,7 @@ def test_overlay_equals_fused(build, tmp_path, nprocs):
             + "run 100\n")
     out = {}
     for name, pairs in (("fused", MIXTURE_PAIRS), ("overlay", MIXTURE_PAIRS_OVERLAY)):
-        proc = run_deck(mixture(build.plugin, pairs=pairs) + tail, tmp_path / name, nprocs=nprocs)
+        proc = run_deck(mixture(pairs=pairs) + tail, tmp_path / name, nprocs=nprocs)
         out[name] = (read_last_dump(tmp_path / name / "final.dump"),
                      parse_thermo(proc.stdout)[-1])
     (xf, tf), (xo, to) = out["fused"], out["overlay"]

@@ -1,13 +1,17 @@
-"""fix mvv/rot: equality with fix nve/sphere at lambda = 1/2, Lees-Edwards shear,
-angular momentum, exact continuation across runs and restarts, input errors."""
+"""fix mvv/rot: equality with fix nve/sphere at lambda = 1/2, Lees-Edwards shear (flow
+profile, temperatures, spins at half the vorticity in solvent and colloids), angular
+momentum, exact continuation across runs and restarts, spins left alone without shear
+friction."""
 
 
 import numpy as np
 import pytest
 
-from dpdrot import block_average, parse_thermo, run_deck
-from dpdrot.decks import MIXTURE_PAIRS, dump_positions, read_last_dump, solvent_box
-from test_pair_dpd_rot import check_angular_momentum
+from dpdrot import block_average, parse_thermo, read_ave_chunk, read_last_dump, run_deck
+from dpdrot.decks import MIXTURE_PAIRS, dump_positions, solvent_box, suspension
+from dpdrot.params import INERTIA_FACTOR, solvent_pair
+
+from conftest import check_angular_momentum
 
 
 def from_data(plugin, data, integrator):
@@ -58,21 +62,21 @@ DT = 0.001
 
 
 def sheared_solvent(plugin, integrator, nprod):
-    return solvent_box(plugin, L=SHEAR_L, seed=5151, shear_rate=RATE) + f"""pair_style dpd/rot 1.0 1.0 34387
-pair_coeff 1 1 25.0 4.5 4.5 0.25
-fix 1 all {integrator}
+    return solvent_box(plugin, L=SHEAR_L, seed=5151, shear_rate=RATE) + solvent_pair(34387) + f"""fix 1 all {integrator}
 fix 2 all deform 1 xy erate {RATE} remap v
 compute td all temp/deform
 compute w all property/atom omegax omegay omegaz
-variable erot atom 0.4*mass*radius*radius*(c_w[1]^2+c_w[2]^2+(c_w[3]+{RATE / 2})^2)
+variable erot atom {INERTIA_FACTOR}*mass*radius*radius*(c_w[1]^2+c_w[2]^2+(c_w[3]+{RATE / 2})^2)
 compute erot all reduce sum v_erot
 variable trot equal c_erot/(3*count(all))
-thermo_style custom step c_td v_trot
+compute wz all reduce ave c_w[3]
+thermo_style custom step c_td v_trot c_wz
 timestep {DT}
 thermo 100
 run 6000
 compute layers all chunk/atom bin/1d y lower 0.0625 units reduced
 fix prof all ave/chunk 10 100 1000 layers vx file profile.txt
+thermo 10
 run {nprod}
 """
 
@@ -82,18 +86,20 @@ def test_lees_edwards_linear_profile_and_temperatures(build, tmp_path):
     th = parse_thermo(proc.stdout)[-1]
     t_trans = block_average(th["c_td"][1:], 10)
     t_rot = block_average(th["v_trot"][1:], 10)
-    print(f"\nMEASURED Lees-Edwards lambda=0.65 dt={DT}: kT trans {t_trans}, spin {t_rot}")
+    spin = block_average(th["c_wz"][1:], 10)
+    print(f"\nMEASURED Lees-Edwards lambda=0.65 dt={DT}: kT trans {t_trans}, spin {t_rot};"
+          f" mean spin {spin} (-rate/2 = {-RATE / 2})")
     assert abs(t_trans.mean - 1.0) < 0.02, str(t_trans)
-    # spins follow half the vorticity (-rate/2), with kT about it
+    # kT about the mean spin
     assert abs(t_rot.mean - 1.0) < 0.02, str(t_rot)
+    # the mean spin itself is half the vorticity, -rate/2: measured directly (the kT about
+    # -rate/2 above cannot see an error in it, I (rate/2)^2 being ~2e-3 kT)
+    assert abs(spin.mean + RATE / 2) < 4 * spin.sem, str(spin)
+    assert spin.sem < 0.02 * RATE / 2, str(spin)
 
-    rows = [l.split() for l in (tmp_path / "profile.txt").read_text().splitlines()
-            if not l.startswith("#")]
-    data = np.array([[float(v) for v in r] for r in rows if len(r) == 4])
-    nbins = int(data[:, 0].max())
-    blocks = data.reshape(-1, nbins, 4)    # one profile per 1000 steps
-    y = blocks[0, :, 1] * SHEAR_L
-    vx = blocks[:, :, 3].mean(axis=0)
+    _, names, data = read_ave_chunk(tmp_path / "profile.txt")   # a profile per 1000 steps
+    y = data[0, :, names.index("Coord1")] * SHEAR_L
+    vx = data[:, :, names.index("vx")].mean(axis=0)
     slope, icept = np.polyfit(y, vx, 1)
     assert abs(slope - RATE) < 0.02 * RATE, slope
     # linear everywhere, including the layers at the periodic boundary (no kink)
@@ -152,8 +158,43 @@ thermo 50
             assert np.abs(got[:, cols] - ref[:, cols]).max() < 1e-11 * scale, variant
 
 
-def test_no_shear_friction_skips_spins(build, tmp_path):
-    # gammaS = 0 everywhere: the fix does no rotational work, so initial spins persist
+def test_sheared_suspension_spins_at_half_the_vorticity(build, tmp_path):
+    # the calibrated set's suspension (8 colloids, L = 6) under Lees-Edwards shear: the mean
+    # spin of the solvent and of the colloids is -rate/2, each within 4 of its block
+    # standard errors. Measured (20 time units): solvent -0.517 +- 0.012, colloids
+    # -0.518 +- 0.019 at dt 0.005; -0.504 +- 0.020 and -0.480 +- 0.018 at dt 0.0025. The
+    # errors bound a spin error the test can see to about 15 % of rate/2 for the colloids;
+    # spins that ignored the flow (0) or took the full vorticity (-rate) fail by 25 SE.
+    # fix shardlow/rot takes the stiff colloid frictions at dt = 0.005; rate 1 heats the
+    # suspension by 5 %, which leaves the mean spin alone (it is odd in the rate).
+    rate, dt, L = 1.0, 0.005, 6.0
+    deck = suspension(L=L, ncol=8, box="tilted") + f"""velocity all ramp vx 0 {rate * L} y 0 {L} sum yes units box
+fix s all shardlow/rot
+fix 1 all mvv/rot
+fix 2 all deform 1 xy erate {rate} remap v
+compute w all property/atom omegaz
+compute wsol sol reduce ave c_w
+compute wcol col reduce ave c_w
+thermo_style custom step c_wsol c_wcol
+timestep {dt}
+thermo 20
+run 400
+run 4000
+"""
+    th = parse_thermo(run_deck(deck, tmp_path).stdout)[-1]
+    spins = {g: block_average(th[f"c_w{g}"][1:], 10) for g in ("sol", "col")}
+    print(f"\nMEASURED sheared suspension (rate {rate}, dt {dt}): mean spin solvent "
+          f"{spins['sol']}, colloids {spins['col']} (-rate/2 = {-rate / 2})")
+    for group, s in spins.items():
+        assert abs(s.mean + rate / 2) < 4 * s.sem, (group, str(s))
+        assert s.sem < 0.05 * rate / 2, (group, str(s))
+
+
+def test_no_shear_friction_leaves_spins_alone(build, tmp_path):
+    # gammaS = 0 everywhere: the fix does no rotational work, so point particles (radius
+    # 0, no moment of inertia) run, and the spins they start with persist exactly (a fix
+    # that integrated them, dividing by I = 0, or changed them would show); the
+    # velocities do evolve
     deck = f"""plugin load {build.plugin}
 units lj
 atom_style sphere
@@ -164,11 +205,17 @@ create_atoms 1 random 375 1 NULL
 set type 1 diameter 0.0
 set type 1 mass 1.0
 velocity all create 1.0 4928 loop geom
+variable wx atom 0.3*sin(id)
+variable wy atom 0.2*cos(3*id)
+variable wz atom -0.5+0.01*id
+set group all omega v_wx v_wy v_wz
 pair_style dpd/rot 1.0 1.0 7
 pair_coeff 1 1 25.0 4.5 0.0 1.0
 fix 1 all mvv/rot lambda 0.65
 timestep 0.01
-run 100
-"""
-    # point particles (radius 0) are fine when no torque can act
+""" + dump_positions("start.dump", 100) + "run 0\nundump pos\n" + dump_positions("final.dump", 100) + "run 100\n"
     run_deck(deck, tmp_path)
+    start, final = read_last_dump(tmp_path / "start.dump"), read_last_dump(tmp_path / "final.dump")
+    assert np.abs(start[:, 7:10]).max() > 0.2          # the spins were set
+    assert np.array_equal(final[:, 7:10], start[:, 7:10])
+    assert np.all(np.isfinite(final)) and np.abs(final[:, 4:7] - start[:, 4:7]).max() > 0.1

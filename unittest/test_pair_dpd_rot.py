@@ -4,14 +4,16 @@ reduction to stock LAMMPS styles, decomposition independence, restarts."""
 import numpy as np
 import pytest
 
-from dpdrot import block_average, parse_thermo, read_pair_table, run_deck
-from dpdrot.decks import (GROUP_TEMPERATURES, MIXTURE_PAIRS, SUSPENSION_TYPES, dump_positions,
-                          mixture, read_last_dump, solvent_box)
+from dpdrot import block_average, parse_thermo, read_last_dump, read_pair_table, run_deck
+from dpdrot.decks import GROUP_TEMPERATURES, MIXTURE_PAIRS, dump_positions, mixture, solvent_box
+from dpdrot.params import PROVISIONAL_SET, coefficients, solvent_pair
 
-SOLVENT = "pair_style dpd/rot 1.0 1.0 34387\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
+from conftest import check_angular_momentum
+
+SOLVENT = solvent_pair(seed=34387)
 
 def test_linear_momentum_conserved(build, tmp_path):
-    deck = mixture(build.plugin) + """
+    deck = mixture() + """
 variable px atom mass*vx
 variable py atom mass*vy
 variable pz atom mass*vz
@@ -29,53 +31,6 @@ run 1000
     drift = np.abs(p - p[0]).max()
     print(f"\nMEASURED linear momentum drift over 1000 steps: {drift:.2e}")
     assert drift < 1e-10, drift
-
-
-def open_cluster_deck(plugin, integrator):
-    """A non-periodic cluster of solvent and three colloids with net rotation."""
-    return f"""plugin load {plugin}
-units lj
-atom_style sphere
-comm_modify vel yes
-boundary s s s
-region box block -4 4 -4 4 -4 4
-create_box 2 box
-region ball sphere 0 0 0 2.8
-create_atoms 2 random 3 99 ball overlap 2.0 maxtry 1000
-create_atoms 1 random 240 2024 ball
-{SUSPENSION_TYPES}group sol type 1
-group col type 2
-velocity all create 1.0 4928 loop geom rot no mom yes
-velocity all ramp vy -1.0 1.0 x -2.8 2.8 sum yes
-{MIXTURE_PAIRS}neighbor 0.3 bin
-neigh_modify every 1 delay 0 check yes
-delete_atoms overlap 0.9 sol col
-compute w all property/atom omegax omegay omegaz
-variable lx atom mass*(y*vz-z*vy)+0.4*mass*radius*radius*c_w[1]
-variable ly atom mass*(z*vx-x*vz)+0.4*mass*radius*radius*c_w[2]
-variable lz atom mass*(x*vy-y*vx)+0.4*mass*radius*radius*c_w[3]
-variable ox atom mass*(y*vz-z*vy)
-compute L all reduce sum v_lx v_ly v_lz v_ox
-fix 1 all {integrator}
-timestep 0.0002
-thermo_style custom step c_L[1] c_L[2] c_L[3] c_L[4]
-thermo_modify format float %.17g norm no
-thermo 100
-run 1000
-"""
-
-
-def check_angular_momentum(build, tmp_path, integrator):
-    # non-periodic box: orbital (m r x v) plus spin (I omega, I = 0.4 m R^2) is conserved
-    th = parse_thermo(run_deck(open_cluster_deck(build.plugin, integrator), tmp_path).stdout)[-1]
-    L = np.stack([th["c_L[1]"], th["c_L[2]"], th["c_L[3]"]], axis=1)
-    scale = np.linalg.norm(L[0])
-    assert scale > 1.0    # the cluster does carry angular momentum
-    rel = np.abs(L - L[0]).max() / scale
-    print(f"\nMEASURED angular momentum drift ({integrator}), relative: {rel:.2e} of |L| = {scale:.3g}")
-    assert rel < 1e-10, rel
-    # and spin really is exchanged: the orbital part alone changes
-    assert np.ptp(th["c_L[4]"]) > 1e-6 * scale
 
 
 def test_angular_momentum_conserved_in_open_cluster(build, tmp_path):
@@ -110,7 +65,7 @@ run 40000
 def test_equilibrium_temperature_colloid_mixture(build, tmp_path):
     # the paper's frictions (gammaC_cs = 500, gammaS_cs = 1800) need dt = 1e-4 for 1%;
     # subgroup temperatures count 3 dof per particle (momentum is conserved only in total)
-    deck = mixture(build.plugin, L=7.0, ncol=26) + """
+    deck = mixture(L=7.0, ncol=26) + """
 fix 1 all nve/sphere
 """ + GROUP_TEMPERATURES + """timestep 0.0001
 thermo 1000
@@ -202,7 +157,7 @@ def test_trajectory_independent_of_decomposition(build, tmp_path, mixture_data, 
 
 
 def test_restart_continues_exactly(build, tmp_path):
-    base = mixture(build.plugin) + "fix 1 all nve/sphere\ntimestep 0.0002\nthermo 50\n"
+    base = mixture() + "fix 1 all nve/sphere\ntimestep 0.0002\nthermo 50\n"
     # reference: one process, run 100, write restart, run 100
     run_deck(base + "run 100\nwrite_restart state.restart\n" + dump_positions("final.dump", 100)
              + "run 100\n", tmp_path)
@@ -226,7 +181,7 @@ timestep 0.0002
 
 def test_write_data_round_trip(build, tmp_path):
     # pair coefficients written to a data file are read back and give the same energy
-    deck = mixture(build.plugin) + """thermo_style custom step pe press
+    deck = mixture() + """thermo_style custom step pe press
 thermo_modify format float %.15g
 run 0
 write_data state.data pair ij
@@ -250,10 +205,11 @@ run 0
 
 
 def test_pair_write_gives_conservative_force(build, tmp_path):
-    deck = mixture(build.plugin) + "pair_write 1 2 200 r 0.01 1.6 table.txt CS\n"
+    cs = coefficients(PROVISIONAL_SET)[(1, 2)]
+    a, b, rc = cs["a"], cs["b"], cs["rc"]
+    deck = mixture() + f"pair_write 1 2 200 r 0.01 {rc} table.txt CS\n"
     run_deck(deck, tmp_path)
     r, e, f = read_pair_table(tmp_path / "table.txt", "CS")
-    a, b, rc = 30.0, 3.0, 1.6
     expect = a / (1 - np.exp(-b)) * (np.exp(-b * r / rc) - np.exp(-b))
     assert np.allclose(f, expect, rtol=1e-10, atol=1e-12)
     assert np.allclose(-np.gradient(e, r)[2:-2], f[2:-2], rtol=1e-3, atol=1e-3 * a)
@@ -263,7 +219,7 @@ def test_pair_write_gives_conservative_force(build, tmp_path):
 def test_fix_adapt_changes_coefficients(build, tmp_path, param):
     # fix adapt reaches the coefficients through extract() and reinit() rebuilds the
     # precomputed kernel tables: a -> 0 removes the energy, gammaS -> 0 the torques
-    deck = mixture(build.plugin) + f"""variable zero equal 0.0
+    deck = mixture() + f"""variable zero equal 0.0
 compute tq all property/atom tqx tqy tqz
 compute tqmax all reduce max c_tq[1] c_tq[2] c_tq[3]
 thermo_style custom step pe c_tqmax[1]

@@ -13,9 +13,9 @@ comparison is like for like. Agreement within 3.5 combined standard errors."""
 import numpy as np
 import pytest
 
+from dpdrot import lees_edwards_viscosity, parse_thermo, read_dump_frames, run_deck
 from dpdrot.decks import lees_edwards, solvent_box
-from dpdrot import (block_average, diffusion_coefficient, msd_multi_origin, parse_thermo,
-                    read_dump_frames, run_deck, shear_viscosity)
+from dpdrot.stats import group_diffusion
 
 L = 7.0
 NGROUPS = 8
@@ -39,16 +39,12 @@ run 5000
 """
     run_deck(equil, tmp_path / "equil")
     x = read_dump_frames(tmp_path / "equil" / "traj.dump", ["xu", "yu", "zu"])
-    lags, msd = msd_multi_origin(x, max_lag=80)
-    t = lags * FRAME * DT
     # particle groups by id stride are statistically independent samples of D
-    slopes = [diffusion_coefficient(t, msd[:, k::NGROUPS].mean(axis=1), fit_from=5.0)
-              for k in range(NGROUPS)]
-    D, D_sem = np.mean(slopes), np.std(slopes, ddof=1) / np.sqrt(NGROUPS)
+    D, D_sem = group_diffusion(x, FRAME * DT, max_lag=80, fit_from=5.0, ngroups=NGROUPS)
 
     shear = header(build.plugin, True) + pair + lees_edwards(integrator, RATE, DT, 1000, 20000)
-    eta, eta_sem = shear_viscosity(parse_thermo(run_deck(shear, tmp_path / "shear").stdout)[-1],
-                                   RATE)
+    th = parse_thermo(run_deck(shear, tmp_path / "shear").stdout)[-1]
+    eta, eta_sem = lees_edwards_viscosity(th["c_p[4]"][1:], RATE)
     return D, D_sem, eta, eta_sem
 
 

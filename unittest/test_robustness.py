@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from dpdrot import parse_thermo, run_deck
-from dpdrot.decks import MIXTURE_PAIRS, SUSPENSION_TYPES, mixture
+from dpdrot.decks import PROVISIONAL, mixture
 
 PRE = """plugin load {plugin}
 units lj
@@ -33,8 +33,8 @@ create_atoms 1 single 3.0 3.0 3.0
 create_atoms 1 single 3.0 3.0 3.0
 create_atoms 2 single 1.0 1.0 1.0
 create_atoms 2 single 1.0 1.0 1.0
-{SUSPENSION_TYPES}velocity all create 1.0 5 loop geom
-{MIXTURE_PAIRS}fix 1 all mvv/rot
+{PROVISIONAL}velocity all create 1.0 5 loop geom
+fix 1 all mvv/rot
 timestep 0.0001
 thermo 50
 run 200
@@ -48,7 +48,7 @@ def test_overlapping_colloids(build, tmp_path):
     # so they are pushed apart without a blow-up
     deck = PRE.format(plugin=build.plugin).replace("region", "atom_modify map array\nregion") + f"""create_atoms 2 single 2.0 3.0 3.0
 create_atoms 2 single 2.3 3.0 3.0
-{SUSPENSION_TYPES}{MIXTURE_PAIRS}fix 1 all mvv/rot
+{PROVISIONAL}fix 1 all mvv/rot
 variable dist equal sqrt((x[2]-x[1])^2+(y[2]-y[1])^2+(z[2]-z[1])^2)
 thermo_style custom step pe v_dist
 timestep 0.001
@@ -78,7 +78,7 @@ run 500
 
 def test_blow_up_stops_with_clear_error(build, tmp_path):
     # the paper's colloid frictions at dt = 0.01, fifty times their stability limit
-    deck = mixture(build.plugin, ncol=6) + """fix 1 all {integrator}
+    deck = mixture(ncol=6) + """fix 1 all {integrator}
 timestep 0.01
 thermo 1
 run 2000

@@ -7,24 +7,16 @@ import numpy as np
 import pytest
 
 from dpdrot import block_average, parse_thermo, run_deck
-from dpdrot.decks import GROUP_TEMPERATURES
+from dpdrot.decks import GROUP_TEMPERATURES, suspension
 
-from conftest import REPO
-from test_pair_dpd_rot import check_angular_momentum
-
-VARS = dict(potentials=REPO / "potentials", examples=REPO / "examples")
+from conftest import REPO, check_angular_momentum
 
 
 @pytest.fixture(scope="module")
 def suspension_data(build, tmp_path_factory):
     """The calibrated suspension (phi = 0.2, L = 10) built once on one rank."""
     path = tmp_path_factory.mktemp("shardlow")
-    run_deck(f"""include {REPO}/examples/common/suspension_init.lmp
-variable L index 10
-variable phi index 0.2
-include {REPO}/examples/common/suspension.lmp
-write_data start.data nocoeff
-""", path, variables=VARS)
+    run_deck(suspension(L=10, phi=0.2) + "write_data start.data nocoeff\n", path)
     return path / "start.data"
 
 

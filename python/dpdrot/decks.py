@@ -1,4 +1,12 @@
-"""Small LAMMPS decks shared by the tests and benchmarks."""
+"""Small LAMMPS decks shared by the tests and benchmarks. Suspensions come from the one
+builder, examples/common/suspension.lmp (suspension() below); pair coefficients from the
+parameter files in potentials/ (dpdrot.params)."""
+
+from . import params
+
+REPO = params.REPO
+# the deck contract's paths (examples/README.md): -var potentials and -var examples
+PATHS = dict(potentials=REPO / "potentials", examples=REPO / "examples")
 
 HEADER = """plugin load {plugin}
 units lj
@@ -7,17 +15,17 @@ comm_modify vel yes
 """
 
 
-def solvent_box(plugin, L=6.0, nsol=None, seed=12345, radius=0.27, boundary="p p p",
+def solvent_box(plugin, L=6.0, nsol=None, seed=12345, radius=params.R_SOLVENT, boundary="p p p",
                 ntypes=1, extra_create="", velocities=True, shear_rate=None, dims=None):
-    """A periodic box of solvent at density 3 (radius 0.27, mass 1), L on a side or
+    """A periodic box of solvent at density 3 (radius R_solvent, mass 1), L on a side or
     dims = (Lx, Ly, Lz). With shear_rate the box is triclinic (for fix deform) and the
     velocities start in the frame that compute temp/deform measures from,
     u_x = rate (y - ylo)."""
     lx, ly, lz = dims if dims is not None else (L, L, L)
-    nsol = int(round(3 * lx * ly * lz)) if nsol is None else nsol
+    nsol = int(round(params.SOLVENT_DENSITY * lx * ly * lz)) if nsol is None else nsol
     region = (f"prism 0 {lx} 0 {ly} 0 {lz} 0 0 0" if shear_rate is not None
               else f"block 0 {lx} 0 {ly} 0 {lz}")
-    vel = "velocity all create 1.0 4928 loop geom\n" if velocities else ""
+    vel = f"velocity all create {params.KT} 4928 loop geom\n" if velocities else ""
     if velocities and shear_rate is not None:
         vel += f"velocity all ramp vx 0 {shear_rate * ly} y 0 {ly} sum yes\n"
     return HEADER.format(plugin=plugin) + f"""boundary {boundary}
@@ -44,21 +52,11 @@ def dump_positions(name, every):
             "dump_modify pos sort id format float %.17g\n")
 
 
-def read_last_dump(path):
-    """id-sorted array of the last frame of a 'custom' dump."""
-    import numpy as np
-    lines = open(path).read().splitlines()
-    start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    return np.array([[float(v) for v in l.split()] for l in lines[start + 1:]])
-
-
-# a solvent-colloid mixture exercising every kernel: linear ss, exponential cs and cc,
-# shear friction of the paper's size between colloid and solvent
-MIXTURE_PAIRS = """pair_style dpd/rot 1.0 1.0 34387
-pair_coeff 1 1 25.0 4.5 4.5 0.25 1.0
-pair_coeff 1 2 30.0 500 1800 0.25 1.6 exp 3.0
-pair_coeff 2 2 100.0 0.045 0.045 0.25 2.4 exp 5.0
-"""
+# the provisional (pre-calibration) set of potentials/provisional.lmp, which the tests and
+# the benchmark records use: linear ss, exponential cs and cc, the paper's frictions
+MIXTURE_PAIRS = params.pair_lines(params.PROVISIONAL_SET)
+# its radii, masses and pair style, for decks that place their own atoms
+PROVISIONAL = f"include {params.PROVISIONAL_SET}\n"
 
 
 def overlay_pairs(fused):
@@ -81,14 +79,6 @@ def overlay_pairs(fused):
 MIXTURE_PAIRS_OVERLAY = overlay_pairs(MIXTURE_PAIRS)
 
 
-# radii and masses of solvent (type 1) and colloids (type 2)
-SUSPENSION_TYPES = """set type 1 diameter 0.54
-set type 1 mass 1.0
-set type 2 diameter 1.96
-set type 2 mass 10.0
-"""
-
-
 def lees_edwards(integrator, rate, dt, equil, steps, every=10):
     """Lees-Edwards shear (fix deform xy remap v) with temp/deform and the pressure built
     on it; thermo columns c_td and c_p[4] (P_xy) every `every` steps of the last run."""
@@ -104,16 +94,29 @@ run {steps}
 """
 
 
-def mixture(plugin, L=6.0, ncol=8, boundary="p p p", pairs=MIXTURE_PAIRS):
-    # colloids first (kept apart), then solvent, then the solvent inside colloids removed
-    colloids = f"create_atoms 2 random {ncol} 777 NULL overlap 2.2 maxtry 1000"
-    deck = solvent_box(plugin, L=L, ntypes=2, boundary=boundary, extra_create=colloids,
-                       velocities=False)
-    return deck + SUSPENSION_TYPES + f"""velocity all create 1.0 4928 loop geom
-group sol type 1
-group col type 2
-{pairs}delete_atoms overlap 0.9 sol col
-"""
+def suspension(L=10.0, phi=None, ncol=None, set_file="suspension.lmp", box="ortho",
+               pairs=None, **variables):
+    """A deck that builds a suspension with examples/common/suspension.lmp: parameter set
+    set_file from potentials/, a cubic box of side L at volume fraction phi, or with exactly
+    ncol colloids; box "tilted" for fix deform. Further builder variables (build_seed,
+    warmup) as keywords. pairs, if given, replaces the set's pair style after the build
+    (e.g. overlay_pairs(...)). Leaves groups sol and col, velocities at the set's T."""
+    if (phi is None) == (ncol is None):
+        raise ValueError("give phi or ncol")
+    if ncol is not None:
+        radius = params.value("R_colloid", REPO / "potentials" / set_file)
+        phi = ncol * params.colloid_volume(radius) / L**3
+    settings = dict(PATHS, L=L, phi=f"{phi:.12g}", set=set_file, box=box, **variables)
+    lines = [f"include {REPO}/examples/common/suspension_init.lmp"]
+    lines += [f"variable {k} index {v}" for k, v in settings.items()]
+    lines += [f"include {REPO}/examples/common/suspension.lmp"]
+    return "\n".join(lines) + "\n" + (pairs or "")
+
+
+def mixture(L=6.0, ncol=8, pairs=None):
+    """The provisional set's suspension (ncol colloids in a box of side L) from the builder:
+    a solvent-colloid mixture exercising every kernel, for tests and benchmarks."""
+    return suspension(L=L, ncol=ncol, set_file="provisional.lmp", pairs=pairs)
 
 
 # translational and rotational temperatures of the solvent (sol) and colloid (col)

@@ -67,12 +67,3 @@ def local_shear_rate(y, v, spacing: float):
     grid = np.arange(y[0], y[-1] + 1e-12, spacing)
     vg = spline(grid)
     return 0.5 * (grid[1:] + grid[:-1]), np.diff(vg) / spacing
-
-
-def shear_viscosity(thermo, rate: float, nblocks: int = 20):
-    """-<P_xy>/rate and its standard error from a Lees-Edwards run's thermo (column
-    c_p[4], see decks.lees_edwards). LAMMPS's xy component is sum r_x F_y: it is the
-    momentum flux only when the pair virial is symmetric on average (spins free)."""
-    from .stats import block_average
-    s = block_average(np.asarray(thermo["c_p[4]"])[1:], nblocks)
-    return -s.mean / rate, s.sem / rate

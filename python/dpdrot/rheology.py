@@ -34,12 +34,9 @@ EMPIRICAL = {"Batchelor": batchelor, "Eilers": eilers, "Krieger-Dougherty": krie
 
 def lees_edwards_viscosity(pxy, shear_rate, nblocks=20):
     """eta = -<P_xy> / shear rate (LAMMPS's pressure is minus the stress) with its block
-    standard error, from a series of P_xy samples."""
+    standard error, from a series of P_xy samples (a Lees-Edwards run's c_p[4] thermo column
+    or fix ave/time output, see decks.lees_edwards). The one Lees-Edwards viscosity of the
+    package. LAMMPS's xy component is sum r_x F_y: it is the momentum flux only when the
+    pair virial is symmetric on average (spins free)."""
     s = block_average(-np.asarray(pxy, dtype=float) / shear_rate, nblocks)
     return s.mean, s.sem
-
-
-def ratio_error(a, da, b, db):
-    """a / b and its standard error for independent a, b."""
-    r = a / b
-    return r, abs(r) * np.hypot(da / a, db / b)

@@ -1,4 +1,4 @@
-"""Run LAMMPS decks with the DPD-ROT plugin and read their logs.
+"""Run LAMMPS decks with the DPD-ROT plugin (the readers of their output are in readers.py).
 
 The build directory comes from $DPDROT_BUILD, else <repo>/build. Decks are run
 through build/lmp (which sets the library path), optionally under mpirun.
@@ -7,12 +7,9 @@ through build/lmp (which sets the library path), optionally under mpirun.
 from __future__ import annotations
 
 import os
-import re
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
-
-import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -80,113 +77,6 @@ def run_deck(deck: str | Path, cwd: str | Path, nprocs: int = 1, variables: dict
     return proc
 
 
-def loop_times(text: str) -> list[float]:
-    """LAMMPS's "Loop time" of every run in a log or screen output, in order."""
-    return [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+) on", text)]
-
-
-def parse_thermo(text: str) -> list[dict[str, np.ndarray]]:
-    """Thermo blocks of a LAMMPS log or screen output, one dict per run."""
-    runs = []
-    lines = text.splitlines()
-    i = 0
-    while i < len(lines):
-        line = lines[i]
-        if re.match(r"^\s*Step\s", line):
-            keys = line.split()
-            rows = []
-            i += 1
-            while i < len(lines):
-                parts = lines[i].split()
-                if len(parts) != len(keys):
-                    break
-                try:
-                    rows.append([float(p) for p in parts])
-                except ValueError:
-                    break
-                i += 1
-            arr = np.array(rows, dtype=float).reshape(-1, len(keys))
-            runs.append({k: arr[:, n] for n, k in enumerate(keys)})
-        else:
-            i += 1
-    return runs
-
-
-def read_dump_frames(path, columns):
-    """All frames of an id-sorted 'custom' dump as an array (frames, atoms, len(columns))."""
-    frames = []
-    with open(path) as fh:
-        lines = fh.read().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: NUMBER OF ATOMS"):
-            n = int(lines[i + 1])
-        if lines[i].startswith("ITEM: ATOMS"):
-            names = lines[i].split()[2:]
-            idx = [names.index(c) for c in columns]
-            block = np.array([lines[i + 1 + k].split() for k in range(n)], dtype=float)
-            frames.append(block[:, idx])
-            i += n
-        i += 1
-    return np.array(frames)
-
-
-def read_dump_box(path):
-    """Box lengths (3,) of the first frame of an orthogonal-box dump."""
-    with open(path) as fh:
-        lines = [fh.readline() for _ in range(9)]
-    k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: BOX BOUNDS"))
-    return np.array([float(b.split()[1]) - float(b.split()[0]) for b in lines[k + 1:k + 4]])
-
-
-def read_pair_table(path, keyword=None):
-    """(r, energy, force) of a pair_write table; the last section, or the one named keyword
-    (pair_write appends to an existing file)."""
-    sections, current, name = {}, None, None
-    for line in Path(path).read_text().splitlines():
-        parts = line.split()
-        if not parts or line.startswith("#"):
-            continue
-        if len(parts) == 1 and not parts[0][0].isdigit():
-            name, current = parts[0], []
-            sections[name] = current
-        elif len(parts) == 4 and current is not None:
-            current.append([float(p) for p in parts[1:]])
-    if not sections:
-        raise ValueError(f"no pair_write table in {path}")
-    data = np.array(sections[keyword if keyword else name])
-    return data[:, 0], data[:, 1], data[:, 2]
-
-
-def read_ave_time(path):
-    """(columns, data) of a scalar/vector `fix ave/time` file: the column names from its
-    last comment line and one row per output step."""
-    names, rows = [], []
-    for line in Path(path).read_text().splitlines():
-        if line.startswith("#"):
-            names = line[1:].split()
-        elif line.strip():
-            rows.append([float(p) for p in line.split()])
-    if not rows:
-        raise ValueError(f"no data rows in {path}")
-    return names, np.array(rows)
-
-
-def read_ave_chunk(path):
-    """(steps, columns, data) of a `fix ave/chunk` file; data has shape
-    (outputs, chunks, columns) with the column names of its third comment line."""
-    lines = Path(path).read_text().splitlines()
-    comments = [l for l in lines if l.startswith("#")]
-    if len(comments) < 3:
-        raise ValueError(f"{path} is not a fix ave/chunk file")
-    names = comments[2][1:].split()
-    steps, frames, i = [], [], 0
-    body = [l for l in lines if not l.startswith("#") and l.strip()]
-    while i < len(body):
-        head = body[i].split()
-        step, nchunk = int(head[0]), int(head[1])
-        block = np.array([body[i + 1 + k].split() for k in range(nchunk)], dtype=float)
-        steps.append(step)
-        frames.append(block)
-        i += nchunk + 1
-    return np.array(steps), names, np.array(frames)
+# the readers lived here before readers.py; scripts that import them from runner still work
+from .readers import (loop_times, parse_thermo, read_ave_chunk, read_ave_time,  # noqa: E402,F401
+                      read_dump_box, read_dump_frames, read_pair_table)

@@ -1,18 +1,19 @@
 """Solvent measurements shared by the calibration example and the benchmarks: viscosity by
 reverse Poiseuille flow (velocity profile) and by Lees-Edwards shear (-P_xy / rate), and
-self-diffusion from the MSD, for a box of rotational-DPD solvent (density 3, a = 25,
-gamma = 4.5, s = 0.25, R = 0.27)."""
+self-diffusion from the MSD, for a box of the shipped set's rotational-DPD solvent
+(potentials/suspension.lmp, pair 1 1)."""
 
 from __future__ import annotations
 
-import numpy as np
-
 from .decks import lees_edwards, solvent_box
-from .flow import rpf_viscosity, shear_viscosity
-from .runner import parse_thermo, read_dump_frames, run_deck
-from .stats import diffusion_coefficient, msd_multi_origin
+from .flow import rpf_viscosity
+from .params import solvent_pair
+from .readers import parse_thermo, read_ave_chunk, read_dump_frames
+from .rheology import lees_edwards_viscosity
+from .runner import run_deck
+from .stats import block_average, group_diffusion
 
-PAIR = "pair_style dpd/rot 1.0 1.0 2981\npair_coeff 1 1 25.0 4.5 4.5 0.25\n"
+PAIR = solvent_pair(seed=2981)
 
 
 def header(plugin, L, rate=None):
@@ -35,20 +36,19 @@ fix prof all ave/chunk {nevery} {nfreq // nevery} {nevery * (nfreq // nevery)} l
 run {steps}
 """
     run_deck(deck, out, nprocs=nprocs)
-    rows = [l.split() for l in (out / "profile.txt").read_text().splitlines()
-            if not l.startswith("#")]
-    data = np.array([[float(v) for v in r] for r in rows if len(r) == 4]).reshape(-1, nbins, 4)
-    y = data[0, :, 1] * L
-    etas = [rpf_viscosity(y, blk[:, 3], L, 3.0, g).eta for blk in data]
-    nb = 10
-    per = np.array(etas[: len(etas) // nb * nb]).reshape(nb, -1).mean(axis=1)
-    return y, data[:, :, 3].mean(axis=0), per.mean(), per.std(ddof=1) / np.sqrt(nb)
+    _, names, data = read_ave_chunk(out / "profile.txt")
+    vx = data[:, :, names.index("vx")]
+    y = data[0, :, names.index("Coord1")] * L
+    etas = [rpf_viscosity(y, v, L, 3.0, g).eta for v in vx]
+    s = block_average(etas, 10)
+    return y, vx.mean(axis=0), s.mean, s.sem
 
 
 def lees_edwards_run(build, out, L, steps, integrator, rate, dt, nprocs=1):
     """Viscosity -<P_xy>/rate under Lees-Edwards shear: (eta, standard error)."""
     deck = header(build.plugin, L, rate) + lees_edwards(integrator, rate, dt, int(20 / dt), steps)
-    return shear_viscosity(parse_thermo(run_deck(deck, out, nprocs=nprocs).stdout)[-1], rate)
+    th = parse_thermo(run_deck(deck, out, nprocs=nprocs).stdout)[-1]
+    return lees_edwards_viscosity(th["c_p[4]"][1:], rate)
 
 
 def diffusion(build, out, L, integrator, dt, nprocs=1):
@@ -64,7 +64,5 @@ run {every * 500}
 """
     run_deck(deck, out, nprocs=nprocs)
     x = read_dump_frames(out / "traj.dump", ["xu", "yu", "zu"])
-    lags, msd = msd_multi_origin(x, 100)
-    t = lags * every * dt
-    slopes = [diffusion_coefficient(t, msd[:, k::8].mean(axis=1), fit_from=2.0) for k in range(8)]
-    return np.mean(slopes), np.std(slopes, ddof=1) / np.sqrt(8)
+    return group_diffusion(x, every * dt, max_lag=100, fit_from=2.0)
+

@@ -1,4 +1,5 @@
-"""Statistics for correlated time series: block averages with standard errors."""
+"""Statistics: block averages of correlated time series, means of independent samples and
+ratios, each with its standard error. Every standard error in the package comes from here."""
 
 from __future__ import annotations
 
@@ -28,6 +29,21 @@ def block_average(series, nblocks: int = 20) -> BlockStats:
     return BlockStats(float(blocks.mean()), float(blocks.std(ddof=1) / np.sqrt(nblocks)), nblocks)
 
 
+def mean_sem(samples, axis=None):
+    """(mean, standard error of the mean) of independent samples (along axis, or of all)."""
+    x = np.asarray(samples, dtype=float)
+    n = x.size if axis is None else x.shape[axis]
+    if n < 2:
+        raise ValueError("a standard error needs at least two samples")
+    return x.mean(axis=axis), x.std(axis=axis, ddof=1) / np.sqrt(n)
+
+
+def ratio_error(a, da, b, db):
+    """a / b and its standard error for independent a, b."""
+    r = a / b
+    return r, abs(r) * np.hypot(da / a, db / b)
+
+
 def msd_multi_origin(positions, max_lag: int):
     """Mean-squared displacement over all time origins.
 
@@ -53,3 +69,13 @@ def diffusion_coefficient(times, msd, fit_from: float, dim: int = 3) -> float:
     if keep.sum() < 2:
         raise ValueError("fewer than two points in the fit window")
     return float(np.polyfit(t[keep], y[keep], 1)[0] / (2 * dim))
+
+
+def group_diffusion(positions, frame_time, max_lag, fit_from, ngroups=8):
+    """Self-diffusion coefficient from unwrapped positions (frames, particles, 3) and its
+    standard error over ngroups independent groups of particles (ids by stride)."""
+    lags, msd = msd_multi_origin(positions, max_lag)
+    t = lags * frame_time
+    slopes = [diffusion_coefficient(t, msd[:, k::ngroups].mean(axis=1), fit_from=fit_from)
+              for k in range(ngroups)]
+    return mean_sem(slopes)
