@@ -8,14 +8,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-import matplotlib  # noqa: E402
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
 from dpdrot import block_average, rdf, read_dump_box, read_dump_frames  # noqa: E402
-
-R_COLLOID = 0.98
+from dpdrot.figure import Figure, arguments  # noqa: E402
+from dpdrot.params import KT, R_COLLOID  # noqa: E402
 
 
 def main(run_dir=".", mode="quick"):
@@ -32,10 +27,20 @@ def main(run_dir=".", mode="quick"):
              "colloid rotational"]
     stats = [block_average(temps[:, 1 + k], nblocks=5) for k in range(4)]
 
-    np.savetxt(run / "demo.csv", np.c_[r, r / R_COLLOID, g_cc, r2, g_cs], delimiter=",",
-               header="r,r_over_R,g_colloid_colloid,r_cs,n_solvent_around_colloid_over_bulk",
-               comments="")
-    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    fig = Figure(run, "demo", "DPD-ROT demo results")
+    for name, s in zip(names, stats):
+        fig.compare(f"kT {name:24s}", s.mean, target=KT, se=s.sem, fmt=".4f")
+    inside = g_cs[r2 < 0.7]
+    peak = np.argmax(g_cs)
+    fig.say(f"solvent density inside r < 0.7 of a colloid: {inside.mean():.3f} of bulk"
+            " (impenetrable sphere: ~0)")
+    fig.say(f"solvation layer: density peak {g_cs[peak]:.2f} x bulk at r = {r2[peak]:.2f}")
+    first = np.argmax(g_cc)
+    gap = r[g_cc > 0.05][0] / R_COLLOID if np.any(g_cc > 0.05) else float("nan")
+    fig.say(f"colloid g(r): no pairs below r/R = {gap:.2f}, first peak {g_cc[first]:.2f}"
+            f" at r/R = {r[first] / R_COLLOID:.2f} (hard-sphere-like: peak near 2)")
+
+    ax = fig.axes(2, figsize=(10, 4))
     ax[0].plot(r / R_COLLOID, g_cc, "o-", ms=3)
     ax[0].set_xlabel("r / R")
     ax[0].set_ylabel("g(r), colloid-colloid")
@@ -45,24 +50,10 @@ def main(run_dir=".", mode="quick"):
     ax[1].set_xlabel("r from colloid centre")
     ax[1].set_ylabel("solvent density / bulk")
     ax[1].axhline(1.0, color="gray", ls=":")
-    fig.suptitle("DPD-ROT demo: colloidal suspension at equilibrium")
-    fig.tight_layout()
-    fig.savefig(run / "demo.png", dpi=120)
-
-    print("DPD-ROT demo results")
-    for name, s in zip(names, stats):
-        print(f"  kT {name:24s} {s}   (target 1)")
-    inside = g_cs[r2 < 0.7]
-    peak = np.argmax(g_cs)
-    print(f"  solvent density inside r < 0.7 of a colloid: {inside.mean():.3f} of bulk"
-          " (impenetrable sphere: ~0)")
-    print(f"  solvation layer: density peak {g_cs[peak]:.2f} x bulk at r = {r2[peak]:.2f}")
-    first = np.argmax(g_cc)
-    gap = r[g_cc > 0.05][0] / R_COLLOID if np.any(g_cc > 0.05) else float("nan")
-    print(f"  colloid g(r): no pairs below r/R = {gap:.2f}, first peak {g_cc[first]:.2f}"
-          f" at r/R = {r[first] / R_COLLOID:.2f} (hard-sphere-like: peak near 2)")
-    print(f"  wrote {run / 'demo.png'} and {run / 'demo.csv'}")
+    fig.fig.suptitle("DPD-ROT demo: colloidal suspension at equilibrium")
+    fig.save(["r", "r_over_R", "g_colloid_colloid", "r_cs", "n_solvent_around_colloid_over_bulk"],
+             zip(r, r / R_COLLOID, g_cc, r2, g_cs))
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:])
+    main(*arguments())

@@ -1,3 +1,3 @@
 #!/usr/bin/env bash
-# bash examples/demo/run.sh [quick|full] [nprocs]
+# bash examples/fig01-forces/run.sh [quick|full] [nprocs]
 exec bash "$(dirname "${BASH_SOURCE[0]}")/../../scripts/run-example.sh" "$(dirname "${BASH_SOURCE[0]}")" "$@"

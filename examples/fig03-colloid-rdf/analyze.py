@@ -10,41 +10,37 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-import matplotlib  # noqa: E402
-
 from dpdrot import rdf, read_dump_box, read_dump_frames  # noqa: E402
+from dpdrot.figure import Figure, arguments  # noqa: E402
+from dpdrot.params import R_COLLOID, colloid_volume  # noqa: E402
 from dpdrot.structure import carnahan_starling_contact, first_peak  # noqa: E402
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-R = 0.98
 
 
 def measure(path, nbins_per_R=20):
     x = read_dump_frames(path, ["x", "y", "z"])
     box = read_dump_box(path)
-    r_max = min(0.5 * box.min(), 5 * R)
-    r, g = rdf(x, box, r_max, int(nbins_per_R * r_max / R))
-    phi = x.shape[1] * 4 / 3 * np.pi * R**3 / np.prod(box)
-    return phi, r / R, g
+    r_max = min(0.5 * box.min(), 5 * R_COLLOID)
+    r, g = rdf(x, box, r_max, int(nbins_per_R * r_max / R_COLLOID))
+    phi = x.shape[1] * colloid_volume() / np.prod(box)
+    return phi, r / R_COLLOID, g
 
 
 def main(run_dir=".", mode="quick"):
     run = Path(run_dir)
     dumps = sorted(run.glob("colloids_phi*.dump"),
                    key=lambda p: float(re.search(r"phi([0-9.]+)\.dump", p.name).group(1)))
-    fig, ax = plt.subplots(figsize=(5.5, 4))
+    fig = Figure(run, "fig03", "Figure 3: colloid g(r) in equilibrium; first peak against "
+                 "Carnahan-Starling contact")
+    ax = fig.axes(figsize=(5.5, 4))
     rows, summary = [], []
-    print("Figure 3: colloid g(r) in equilibrium; first peak against Carnahan-Starling contact")
     for k, path in enumerate(dumps):
         phi, x, g = measure(path)
         r_peak, g_peak = first_peak(x, g, r_min=1.5, window=0.3)
         g_cs = float(carnahan_starling_contact(phi))
         inside = g[x < 1.8].max()
-        print(f"  phi = {phi:.3f}: first peak g = {g_peak:.2f} at r/R = {r_peak:.2f};"
-              f" CS contact {g_cs:.2f} (ratio {g_peak / g_cs:.2f}); max g below r/R = 1.8:"
-              f" {inside:.3f}")
+        fig.say(f"phi = {phi:.3f}: first peak g = {g_peak:.2f} at r/R = {r_peak:.2f};"
+                f" CS contact {g_cs:.2f} (ratio {g_peak / g_cs:.2f}); max g below r/R = 1.8:"
+                f" {inside:.3f}")
         summary.append((phi, r_peak, g_peak, g_cs, inside))
         ax.plot(x, g + 1.0 * k, label=f"phi = {phi:.2f}" + (" (+%d)" % k if k else ""))
         rows += [(phi, xi, gi) for xi, gi in zip(x, g)]
@@ -52,17 +48,13 @@ def main(run_dir=".", mode="quick"):
     ax.set_ylabel("g(r), shifted by 1 per phi")
     ax.set_title(f"Colloid g(r) (cf. paper Fig. 3), {mode}")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(run / "fig03.png", dpi=120)
-    with open(run / "fig03.csv", "w") as fh:
-        fh.write("phi,r_over_R,g\n")
-        fh.writelines(f"{p:.4f},{xi:.4f},{gi:.5f}\n" for p, xi, gi in rows)
     peaks = [s[2] for s in summary]
     rising = all(b > a for a, b in zip(peaks, peaks[1:]))
-    print(f"  paper: hard-sphere type, no clustering, peaks grow with phi: first peak "
-          f"{'grows' if rising else 'does NOT grow'} with phi; wrote fig03.png, fig03.csv")
+    fig.say(f"paper: hard-sphere type, no clustering, peaks grow with phi: first peak "
+            f"{'grows' if rising else 'does NOT grow'} with phi")
+    fig.save(["phi", "r_over_R", "g"], rows, fmt=[".4f", ".4f", ".5f"])
     return summary
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:])
+    main(*arguments())

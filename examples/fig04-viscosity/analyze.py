@@ -11,15 +11,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-import matplotlib  # noqa: E402
-
-from dpdrot.rheology import (EMPIRICAL, PHI_M, bicerano, lees_edwards_viscosity,  # noqa: E402
-                             ratio_error)
-from dpdrot.runner import read_ave_time  # noqa: E402
-from dpdrot.stats import block_average  # noqa: E402
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from dpdrot import block_average, ratio_error, read_ave_time  # noqa: E402
+from dpdrot.figure import Figure, arguments  # noqa: E402
+from dpdrot.rheology import EMPIRICAL, PHI_M, bicerano, lees_edwards_viscosity  # noqa: E402
 
 LABELS = {"rot": "DPD-ROT (rotation, calibrated set)", "std": "standard DPD (gammaS = 0)"}
 
@@ -53,9 +47,9 @@ def main(run_dir=".", mode="quick"):
     for c in reversed(solvent):
         solvent_of[(c["series"], c["dt"])] = solvent_of[c["series"]] = c
     sol = solvent[0]
-    print(f"Figure 4: Lees-Edwards viscosity, L = {sol['L']:g}")
+    fig = Figure(run, "fig04", f"Figure 4: Lees-Edwards viscosity, L = {sol['L']:g}")
     for c in solvent:
-        print(f"  {c['series']} solvent eta_s = {c['eta']:.3f} +- {c['eta_se']:.3f} (dt {c['dt']:g}, "
+        fig.say(f"{c['series']} solvent eta_s = {c['eta']:.3f} +- {c['eta_se']:.3f} (dt {c['dt']:g}, "
               f"gdot {c['gdot']:.3g}, {c['time']} time units, kT {c['t_sol']})")
     rows = []
     for c in cases:
@@ -69,14 +63,14 @@ def main(run_dir=".", mode="quick"):
         ref = float(bicerano(c["phi"]))
         c["bicerano"] = ref
         c["dev"] = c["eta_r"] / ref - 1
-        print(f"  {c['series']} phi = {c['phi']:.3f} (phi/phi_m {c['phi'] / PHI_M:.3f}) "
+        fig.say(f"{c['series']} phi = {c['phi']:.3f} (phi/phi_m {c['phi'] / PHI_M:.3f}) "
               f"Pe {c['Pe']:g} dt {c['dt']:g}: eta_r = {c['eta_r']:.3f} +- {c['eta_r_se']:.3f}; "
               f"Bicerano {ref:.3f} ({100 * c['dev']:+.1f} %, "
               f"{(c['eta_r'] - ref) / c['eta_r_se']:+.1f} SE); kT solvent {c['t_sol']}, "
               f"colloid {c['t_col']}")
         rows.append(c)
 
-    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    ax = fig.axes(figsize=(5.5, 4.2))
     x = np.linspace(0, 0.95 * PHI_M, 200)
     for (name, fn), ls in zip(EMPIRICAL.items(), ("-", "--", "-.", ":")):
         ax.semilogy(x / PHI_M, fn(x), "k" + ls, lw=1, label=name)
@@ -97,19 +91,15 @@ def main(run_dir=".", mode="quick"):
     ax.set_ylabel("zero-shear relative viscosity")
     ax.set_title(f"Relative viscosity (cf. paper Fig. 4), L = {sol['L']:g}, {mode}")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(run / "fig04.png", dpi=120)
-    with open(run / "fig04.csv", "w") as fh:
-        fh.write("series,phi,phi_over_phim,Pe,shear_rate,dt,L,time_units,eta,eta_se,eta_r,"
-                 "eta_r_se,bicerano,deviation,main\n")
-        for c in solvent:
-            fh.write(f"{c['series']},0,0,{c['Pe']:g},{c['gdot']:.6g},{c['dt']:g},{c['L']:g},"
-                     f"{c['time']},{c['eta']:.5g},{c['eta_se']:.3g},1,0,1,0,1\n")
-        for c in rows:
-            fh.write(f"{c['series']},{c['phi']:.5f},{c['phi'] / PHI_M:.5f},{c['Pe']:g},"
-                     f"{c['gdot']:.6g},{c['dt']:g},{c['L']:g},{c['time']},{c['eta']:.5g},"
-                     f"{c['eta_se']:.3g},{c['eta_r']:.5g},{c['eta_r_se']:.3g},"
-                     f"{c['bicerano']:.5g},{c['dev']:.4f},{int(c['main'])}\n")
+    columns = ["series", "phi", "phi_over_phim", "Pe", "shear_rate", "dt", "L", "time_units",
+               "eta", "eta_se", "eta_r", "eta_r_se", "bicerano", "deviation", "main"]
+    table = [(c["series"], 0, 0, c["Pe"], c["gdot"], c["dt"], c["L"], c["time"], c["eta"],
+              c["eta_se"], 1, 0, 1, 0, 1) for c in solvent]
+    table += [(c["series"], c["phi"], c["phi"] / PHI_M, c["Pe"], c["gdot"], c["dt"], c["L"],
+               c["time"], c["eta"], c["eta_se"], c["eta_r"], c["eta_r_se"], c["bicerano"],
+               c["dev"], int(c["main"])) for c in rows]
+    fig.save(columns, table, fmt=["s", ".5f", ".5f", "g", ".6g", "g", "g", "d", ".5g", ".3g",
+                                  ".5g", ".3g", ".5g", ".4f", "d"])
 
     # the plateau and step checks: the same (series, phi) at two Pe or two steps
     for c in rows:
@@ -121,13 +111,13 @@ def main(run_dir=".", mode="quick"):
                 what = "Pe" if pe_pair else "dt"
                 diff = c["eta_r"] - d["eta_r"]
                 se = np.hypot(c["eta_r_se"], d["eta_r_se"])
-                print(f"  check {what}: {c['series']} phi {c['phi']:.3f}: "
+                fig.say(f"check {what}: {c['series']} phi {c['phi']:.3f}: "
                       f"{what} {c[what]:g} -> {c['eta_r']:.3f}, {what} {d[what]:g} -> "
                       f"{d['eta_r']:.3f}: difference {diff:+.3f} +- {se:.3f} ({diff / se:+.1f} SE)")
-    print("  paper: with rotation eta_r follows the empirical curves up to phi ~ 0.6; "
-          "without it (gammaS = 0) it is wrong from phi ~ 0.2; wrote fig04.png, fig04.csv")
+    fig.say("paper: with rotation eta_r follows the empirical curves up to phi ~ 0.6; "
+            "without it (gammaS = 0) it is wrong from phi ~ 0.2")
     return sol, rows
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:])
+    main(*arguments())
