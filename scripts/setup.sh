@@ -68,11 +68,20 @@ fetch_lammps_source() {
     } >"$src"
     apt-get update -q || true
   fi
-  log "downloading LAMMPS source package lammps=$LAMMPS_DEB_VERSION"
-  # The .dsc may be missing on the mirror while the orig tarball arrives: that is enough,
-  # since the checksum below pins the exact upstream release.
-  (cd "$dl" && apt-get source --download-only "lammps=$LAMMPS_DEB_VERSION" </dev/null) || true
-  [ -f "$dl/$LAMMPS_ORIG" ] || { echo "setup: $LAMMPS_ORIG could not be downloaded" >&2; exit 1; }
+  log "downloading $LAMMPS_ORIG (source package lammps=$LAMMPS_DEB_VERSION)"
+  # Only the upstream tarball, the one file whose checksum is pinned here: apt locates it
+  # in the source index, apt-helper fetches it and refuses a file with another sha256
+  # (the package's .dsc and Debian patches are not needed to build upstream LAMMPS).
+  local uri
+  uri=$(apt-get source --print-uris "lammps=$LAMMPS_DEB_VERSION" </dev/null 2>/dev/null \
+        | awk -v f="$LAMMPS_ORIG" '$2 == f {gsub("\047", "", $1); print $1}')
+  [ -n "$uri" ] || { echo "setup: the apt source index lists no $LAMMPS_ORIG" >&2; exit 1; }
+  # as root, apt would hand the download to its _apt user, who cannot write into the cache
+  local sandbox=()
+  [ "$(id -u)" != 0 ] || sandbox=(-o APT::Sandbox::User=root)
+  /usr/lib/apt/apt-helper ${sandbox[@]+"${sandbox[@]}"} download-file "$uri" "$dl/$LAMMPS_ORIG" \
+    "SHA256:$LAMMPS_SHA256" </dev/null \
+    || { echo "setup: $LAMMPS_ORIG could not be downloaded with sha256 $LAMMPS_SHA256" >&2; exit 1; }
   echo "$LAMMPS_SHA256  $dl/$LAMMPS_ORIG" | sha256sum -c --quiet \
     || { echo "setup: checksum mismatch for $LAMMPS_ORIG" >&2; rm -f "$dl/$LAMMPS_ORIG"; exit 1; }
 }
