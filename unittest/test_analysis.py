@@ -111,20 +111,20 @@ def test_fix_output_readers(tmp_path):
 def test_hydrodynamic_references():
     from dpdrot.hydro import (drag_radius, hasimoto_factor, stokes_einstein_radius,
                               torque_radius, unbounded_diffusion)
-    eta = 3.6
+    from dpdrot.params import ETA_S as eta, R_COLLOID as R
     assert hasimoto_factor(1.0, 1e6) == pytest.approx(1.0, abs=1e-4)
     # leading periodic correction: K ~ 1 + 1.7601 c^(1/3) = 1 + 2.837 R / L
     assert hasimoto_factor(0.1, 100.0) - 1 == pytest.approx(2.837 * 0.1 / 100, rel=0.01)
     for L in (8.0, 12.0, None):
-        K = 1.0 if L is None else hasimoto_factor(0.98, L)
-        assert drag_radius(6 * np.pi * eta * 0.98 * K, eta, L) == pytest.approx(0.98, rel=1e-9)
-    assert torque_radius(8 * np.pi * eta * 0.98**3, eta) == pytest.approx(0.98)
+        K = 1.0 if L is None else hasimoto_factor(R, L)
+        assert drag_radius(6 * np.pi * eta * R * K, eta, L) == pytest.approx(R, rel=1e-9)
+    assert torque_radius(8 * np.pi * eta * R**3, eta) == pytest.approx(R)
     # Yeh-Hummer and Hasimoto agree to leading order: kT/(6 pi eta R K) + xi kT/(6 pi eta L)
     L = 50.0
-    d_box = 1 / (6 * np.pi * eta * 0.98 * hasimoto_factor(0.98, L))
-    assert unbounded_diffusion(d_box, eta, L) == pytest.approx(1 / (6 * np.pi * eta * 0.98),
+    d_box = 1 / (6 * np.pi * eta * R * hasimoto_factor(R, L))
+    assert unbounded_diffusion(d_box, eta, L) == pytest.approx(1 / (6 * np.pi * eta * R),
                                                                rel=2e-3)
-    assert stokes_einstein_radius(1 / (6 * np.pi * eta * 0.98), eta) == pytest.approx(0.98)
+    assert stokes_einstein_radius(1 / (6 * np.pi * eta * R), eta) == pytest.approx(R)
 
 
 def test_hard_sphere_contact_and_first_peak():

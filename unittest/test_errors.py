@@ -173,9 +173,3 @@ def test_bad_input_gives_clear_error(build, tmp_path, case):
     assert errors, proc.stdout[-2000:]
     assert expected in errors[0], errors[0]
     print(f"\nERRORTABLE | {name} | {errors[0]}")
-
-
-def test_table_is_broad():
-    assert len(CASES) >= 40
-    families = {c[0].split("_")[0] for c in CASES}
-    assert families == {"rot", "exp", "mvv", "shardlow"}

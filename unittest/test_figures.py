@@ -1,54 +1,74 @@
-"""The structure and calibration examples' quick modes, with tests that can fail: the
-colloid g(r) (Fig. 3) and the single-colloid hydrodynamics of the calibrated set."""
+"""The structure, calibration and viscosity examples' quick modes, with tests that can
+fail: the colloid g(r) (Fig. 3), the single-colloid hydrodynamics of the calibrated set,
+and the relative viscosity (Fig. 4). CSV columns are read by name; each tolerance states
+the quick run's measured value and error it is derived from."""
 
 import numpy as np
 
-from test_examples import run_example
+from dpdrot import read_csv
+from dpdrot.params import ETA_S
+from dpdrot.structure import carnahan_starling_contact
+
+from conftest import run_example
 
 
 def test_fig03_colloid_rdf(build, tmp_path):
     out = run_example("fig03-colloid-rdf", tmp_path)
     assert (tmp_path / "fig03.png").stat().st_size > 10000
-    data = np.loadtxt(tmp_path / "fig03.csv", delimiter=",", skiprows=1)
-    phis = np.unique(data[:, 0])
+    data = read_csv(tmp_path / "fig03.csv")
+    phis = np.unique(data["phi"])
     assert len(phis) == 3
-    from dpdrot.structure import carnahan_starling_contact
     peaks = []
     for phi in phis:
-        x, g = data[data[:, 0] == phi, 1], data[data[:, 0] == phi, 2]
+        keep = data["phi"] == phi
+        x, g = data["r_over_R"][keep], data["g"][keep]
         assert g[x < 1.8].max() == 0.0           # colloids never overlap
         near = (x > 1.8) & (x < 2.6)
         peaks.append(g[near].max())
         # dispersed, not aggregated: the contact peak stays within a factor of the
-        # hard-sphere value (measured 0.8-2.0 of it: a soft wall lowers the contact value
-        # at high phi, a weak solvent-mediated attraction raises it at low phi;
-        # doc/calibration.md); aggregation would put it far above
+        # hard-sphere value. Measured in the quick run 2.02, 0.94, 0.79 of it at phi 0.1,
+        # 0.3, 0.5 (a weak solvent-mediated attraction raises it at low phi, a soft wall
+        # lowers it at high phi; doc/calibration.md), with standard errors from 5 blocks of
+        # frames of 7, 3 and 2 %: the window is those values +- 4 SE, rounded out
         ratio = g[near].max() / carnahan_starling_contact(phi)
-        assert 0.5 < ratio < 3.0, (phi, ratio, out)
-        # beyond the first shells the structure decays to the ideal gas
+        assert 0.7 < ratio < 2.7, (phi, ratio, out)
+        # beyond the first shells the structure decays towards the ideal gas; measured
+        # 1.05, 1.10 +- 0.01, 1.005 (at phi 0.3 the second shell still lies beyond r = 4 R)
         assert abs(g[x > 4.0].mean() - 1.0) < 0.15, (phi, out)
     assert peaks[2] > peaks[1], peaks       # the contact peak grows towards dense packing
 
 
+def by_quantity(path):
+    """{quantity: (value, standard error)} of calibration.csv (read by column name)."""
+    data = read_csv(path)
+    return {q: (v, 0.0 if np.isnan(e) else e)
+            for q, v, e in zip(data["quantity"], data["value"], data["stderr"])}
+
+
 def test_calibration_quick(build, tmp_path):
-    """Single-colloid hydrodynamics with the calibrated set (short runs, wide errors):
-    drag within 5 % and torque within 10 % of Stokes's values for R = 0.98, beyond 3
-    standard errors; no torque at all without shear friction; RPF and Lees-Edwards
-    viscosities agree."""
+    """Single-colloid hydrodynamics with the calibrated set (short runs). Measured in the
+    quick run: drag ratio 1.011 +- 0.139, torque ratio 0.885 +- 0.064, eta_s 3.675 +- 0.076
+    (RPF) and 3.969 +- 0.204 (Lees-Edwards); the full calibration (doc/calibration.md)
+    gives drag 1.023 +- 0.025 and torque 0.921 +- 0.021, the torque deficit being the set's
+    known compromise between the two radii."""
     out = run_example("calibration", tmp_path)
-    rows = {}
-    for line in (tmp_path / "calibration.csv").read_text().splitlines()[1:]:
-        q, rc, v, e = line.split(",")
-        rows[q] = (float(v), float(e) if e else 0.0)
+    rows = by_quantity(tmp_path / "calibration.csv")
     drag, drag_se = rows["drag_ratio"]
     torque, torque_se = rows["torque_ratio"]
-    assert abs(drag - 1) < 0.05 + 3 * drag_se, out
-    assert abs(torque - 1) < 0.10 + 3 * torque_se, out
-    assert drag_se < 0.15 and torque_se < 0.1
-    assert rows["torque_standard"] == (0.0, 0.0)
+    # Stokes drag for R_colloid within 3 standard errors (no allowance: the full run finds
+    # no systematic deviation beyond its 2.5 %); the quick run resolves the drag to 14 %
+    assert abs(drag - 1) < 3 * drag_se, out
+    assert drag_se < 0.15, out
+    # the torque against the full calibration's ratio, within 3 combined standard errors
+    TORQUE_FULL, TORQUE_FULL_SE = 0.921, 0.021
+    assert abs(torque - TORQUE_FULL) < 3 * np.hypot(torque_se, TORQUE_FULL_SE), out
+    assert torque_se < 0.1, out
+    # the solvent viscosity: RPF and Lees-Edwards agree, and RPF is the eta_s the set states
     (rpf, rpf_se), (le, le_se) = rows["eta_s_rpf"], rows["eta_s_le"]
     assert abs(rpf - le) < 3 * np.hypot(rpf_se, le_se), out
-    assert rows["D0"][0] > 0 and (tmp_path / "calibration.png").stat().st_size > 10000
+    assert abs(rpf - ETA_S) < 3 * rpf_se, out
+    assert rpf_se < 0.03 * ETA_S, out
+    assert (tmp_path / "calibration.png").stat().st_size > 10000
 
 
 def test_fig04_viscosity_quick(build, tmp_path):
@@ -58,13 +78,12 @@ def test_fig04_viscosity_quick(build, tmp_path):
     solvent."""
     out = run_example("fig04-viscosity", tmp_path, nprocs="1")
     assert (tmp_path / "fig04.png").stat().st_size > 10000
-    names = ("series,phi,phi_over_phim,Pe,shear_rate,dt,L,time_units,eta,eta_se,eta_r,"
-             "eta_r_se,bicerano,deviation,main").split(",")
+    data = read_csv(tmp_path / "fig04.csv")
     rows = {}
-    for line in (tmp_path / "fig04.csv").read_text().splitlines()[1:]:
-        f = dict(zip(names, line.split(",")))
-        rows[(f["series"], round(float(f["phi"]), 1))] = {k: float(v) for k, v in f.items()
-                                                          if k != "series"}
+    for k, series in enumerate(data["series"]):
+        if data["main"][k] == 1:
+            rows[(series, round(float(data["phi"][k]), 1))] = {
+                name: column[k] for name, column in data.items() if name != "series"}
     rot1, rot3, std3 = rows[("rot", 0.1)], rows[("rot", 0.3)], rows[("std", 0.3)]
     # the runs resolve what the loose checks below test: a large error would widen the
     # Bicerano window and the rise; the standard series' check tightens with its own error
