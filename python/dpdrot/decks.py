@@ -16,7 +16,7 @@ comm_modify vel yes
 
 
 def solvent_box(plugin, L=6.0, nsol=None, seed=12345, radius=params.R_SOLVENT, boundary="p p p",
-                ntypes=1, extra_create="", velocities=True, shear_rate=None, dims=None):
+                velocities=True, shear_rate=None, dims=None):
     """A periodic box of solvent at density 3 (radius R_solvent, mass 1), L on a side or
     dims = (Lx, Ly, Lz). With shear_rate the box is triclinic (for fix deform) and the
     velocities start in the frame that compute temp/deform measures from,
@@ -30,8 +30,7 @@ def solvent_box(plugin, L=6.0, nsol=None, seed=12345, radius=params.R_SOLVENT, b
         vel += f"velocity all ramp vx 0 {shear_rate * ly} y 0 {ly} sum yes\n"
     return HEADER.format(plugin=plugin) + f"""boundary {boundary}
 region box {region}
-create_box {ntypes} box
-{extra_create}
+create_box 1 box
 create_atoms 1 random {nsol} {seed} NULL
 set type 1 diameter {2 * radius}
 set type 1 mass 1.0
