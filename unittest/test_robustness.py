@@ -1,9 +1,6 @@
 """Extreme states: each runs correctly or stops with a clear ERROR; none passes NaN on."""
 
-import math
-
 import numpy as np
-import pytest
 
 from dpdrot import parse_thermo, run_deck
 from dpdrot.decks import PROVISIONAL, mixture
@@ -61,7 +58,7 @@ run 3000
 
 def test_zero_radius_particles_without_spin_integration(build, tmp_path):
     # point particles: lambda = 1/2, torques are computed but no spin is integrated
-    deck = PRE.format(plugin=build.plugin) + f"""create_atoms 1 random 648 3 NULL
+    deck = PRE.format(plugin=build.plugin) + """create_atoms 1 random 648 3 NULL
 set type 1 diameter 0.0
 set type 1 mass 1.0
 velocity all create 1.0 5 loop geom
