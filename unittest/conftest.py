@@ -31,8 +31,9 @@ def mixture_data(build, tmp_path_factory):
     return path / "mixture.data"
 
 
-def run_example(name, tmp_path, mode="quick", nprocs="2", timeout=900):
-    """Run examples/<name>/run.sh into tmp_path; its screen output (the comparison)."""
+def run_example(name, tmp_path, mode="quick", nprocs="2", timeout=3600):
+    """Run examples/<name>/run.sh into tmp_path; its screen output (the comparison). The
+    timeout allows for a machine shared with production runs (fig03 quick: 12 min there)."""
     env = dict(os.environ, DPDROT_OUT=str(tmp_path))
     proc = subprocess.run(["bash", str(REPO / f"examples/{name}/run.sh"), mode, nprocs],
                           env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True,

@@ -228,7 +228,7 @@ fix ad all adapt 1 pair dpd/rot {param} * * v_zero
 run 0
 """
     runs = parse_thermo(run_deck(deck, tmp_path).stdout)
-    before, after = runs[0], runs[-1]
+    before, after = runs[-2], runs[-1]    # the two run 0 after the build
     assert before["PotEng"][0] > 0.0 and before["c_tqmax[1]"][0] > 0.0
     if param == "a":
         assert after["PotEng"][0] == 0.0 and after["c_tqmax[1]"][0] > 0.0
