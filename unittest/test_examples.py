@@ -1,23 +1,17 @@
 """Every example's quick mode runs and its analysis produces a plot and a CSV whose columns
 (read by name) show the physics: demo, Fig. 1 (forces), Fig. 2 (solvation)."""
 
-import os
-import subprocess
-
 import numpy as np
 
 from dpdrot import mean_sem, read_csv
 from dpdrot.params import R_COLLOID, SOLVENT_DENSITY, coefficients, value
 
-from conftest import REPO, run_example
+from conftest import run_example
 
 
 def test_demo_quick(build, tmp_path):
-    env = dict(os.environ, DPDROT_OUT=str(tmp_path), DPDROT_BUILD=str(build.path))
-    proc = subprocess.run(["bash", str(REPO / "examples/demo/run.sh"), "quick", "2"], env=env,
-                          stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "DPD-ROT demo results" in proc.stdout
+    out = run_example("demo", tmp_path)
+    assert "DPD-ROT demo results" in out
     assert (tmp_path / "demo.png").stat().st_size > 10000
     data = read_csv(tmp_path / "demo.csv")
     r_over_R, g_cc = data["r_over_R"], data["g_colloid_colloid"]
