@@ -52,8 +52,9 @@ def test_driven_friction_reads_the_momentum_change():
 def test_rotational_friction_at_the_production_step(build, tmp_path):
     """One colloid turning at Omega = 1 with fix shardlow/rot at the set's dt_production
     (60 time units, about 20 s): its rotational friction stays within 10 % of Stokes's
-    8 pi eta_s R^3 beyond 3 standard errors (measured 0.90-0.93 of it at every step from
-    0.0002 to 0.01, doc/calibration.md; the standard error here is about 0.017)."""
+    8 pi eta_s R^3 beyond 3 standard errors (measured 0.943 +- 0.021 of it at dt = 0.005,
+    0.96 at 0.0002 and 0.84 at 0.01, doc/calibration.md; a colloid whose surface loses its
+    coupling to the solvent, as with gammaS = 0, receives no torque at all)."""
     from calibrate import torque
     zeta = torque(tmp_path, "shardlow", value("dt_production"), 1.0, 60)
     stokes = 8 * np.pi * ETA_S * R_COLLOID**3

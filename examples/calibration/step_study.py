@@ -34,7 +34,7 @@ import matplotlib  # noqa: E402
 
 from calibrate import BOX, drag, free_colloids, torque  # noqa: E402
 from dpdrot import Build  # noqa: E402
-from dpdrot.hydro import HASIMOTO_XI, stokes_einstein_radius  # noqa: E402
+from dpdrot.hydro import HASIMOTO_XI, drag_radius, stokes_einstein_radius  # noqa: E402
 from dpdrot.solvent import diffusion as solvent_diffusion  # noqa: E402
 from dpdrot.hydro import hasimoto_factor  # noqa: E402
 from dpdrot.params import ETA_S, ETA_S_STANDARD, R_COLLOID, SOLVENT_DENSITY, value  # noqa: E402
@@ -82,8 +82,14 @@ def solvent_stokes_einstein(out, boxes=(6, 8, 10, 12), dt=0.005):
     [(L, D, stderr)], and the fit D(L) = D0 - slope / L with its slope against Yeh-Hummer's
     xi kT / (6 pi eta_s)."""
     build = Build.find()
-    series = [(L, *solvent_diffusion(build, out / f"solvent_D_L{L}", L, "mvv/rot", dt))
-              for L in boxes]
+    series = []
+    for L in boxes:   # each box's (D, stderr) is kept in its folder, so a rerun resumes
+        path = out / f"solvent_D_L{L}"
+        result = path / "diffusion.txt"
+        if not (result.exists() and result.read_text().split()[0] == f"{dt:g}"):
+            D, se = solvent_diffusion(build, path, L, "mvv/rot", dt)
+            result.write_text(f"{dt:g} {D!r} {se!r}\n")
+        series.append((L, *map(float, result.read_text().split()[1:])))
     L, D, se = np.array(series).T
     (slope, d0), cov = np.polyfit(1 / L, D, 1, w=1 / se, cov="unscaled")
     return series, d0, np.sqrt(cov[1, 1]), -slope, np.sqrt(cov[0, 0])
@@ -151,7 +157,11 @@ def main(mode="quick", workers="2", out_dir=None):
                 stokes_drag(ETA_S_STANDARD) * K, SOLVENT_DENSITY * 0.3 * R_COLLOID / ETA_S_STANDARD)
         elif key[0] == "std_gk":
             add("drag_standard", *PRODUCTION, "GK", "", res[0], stokes_drag(ETA_S_STANDARD), "")
-            add("torque_standard", *PRODUCTION, "GK", "", res[1], stokes_torque(ETA_S_STANDARD), "")
+            if np.isfinite(res[1].mean):
+                add("torque_standard", *PRODUCTION, "GK", "", res[1],
+                    stokes_torque(ETA_S_STANDARD), "")
+            else:
+                print("standard set: the colloid spins never change (no torque reaches them)")
         elif key[0] == "solvent":
             series, d0, d0_se, slope, slope_se = res
             for L, D, se in series:
@@ -167,11 +177,20 @@ def main(mode="quick", workers="2", out_dir=None):
     report(rows, out, mode)
 
 
+def radius(quantity, ratio):
+    """Hydrodynamic radius of a friction ratio to Stokes's value for R_COLLOID: R_drag with
+    Hasimoto's factor (the driven drag's box), R_rot = R (ratio)^(1/3)."""
+    if quantity == "drag":
+        return drag_radius(ratio * 6 * np.pi * ETA_S * R_COLLOID * hasimoto_factor(R_COLLOID, BOX),
+                           ETA_S, BOX)
+    return R_COLLOID * ratio ** (1 / 3)
+
+
 def step_trend(rows, quantity, drive):
     """Weighted straight line ratio(dt) = r0 + c dt through the shardlow/rot points of both
     methods at the reference drive: ((r0, se), (c, se)), or None with fewer than 3 steps.
     (A pair whose tangential mode relaxes within a step, k dt >> 1, transmits a friction
-    m / dt instead of gamma f^2: a surface slip length growing in proportion to dt.)"""
+    m / dt instead of gamma f^2, a loss that grows in proportion to dt.)"""
     sel = [r for r in rows if r[0] == quantity and r[1] == "shardlow" and r[4] in ("", drive)]
     if len({r[2] for r in sel}) < 3:
         return None
@@ -203,7 +222,10 @@ def report(rows, out, mode):
               ", ".join(f"{r[1]} {r[3]} {r[5]:.3f} +- {r[6]:.3f}" for r in small))
         for dt in sorted({r[2] for r in rows if r[1] == "shardlow"}):
             dev, dev_se = c * dt / r0, c_se * dt / r0
-            print(f"    dt {dt:<7g}: change from dt -> 0 {100 * dev:+.1f} +- {100 * dev_se:.1f} %")
+            r_dev = radius(q, r0 + c * dt) / radius(q, r0) - 1
+            print(f"    dt {dt:<7g}: friction {100 * dev:+.1f} +- {100 * dev_se:.1f} %, "
+                  f"hydrodynamic radius {100 * r_dev:+.1f} +- {100 * abs(r_dev * dev_se / dev):.1f} %"
+                  " from its dt -> 0 value")
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True)
     for ax, q in zip(axes, ("drag", "torque")):
         for meth, marker in (("driven", "o"), ("GK", "s")):

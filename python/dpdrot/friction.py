@@ -12,6 +12,8 @@ D_r = int <w(0)w(t)> dt per Cartesian component, the friction kT / D."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .hydro import unbounded_diffusion
@@ -96,6 +98,8 @@ def translational_friction_gk(diffusion: BlockStats, eta: float, box: float, phi
 def rotational_friction_gk(spin_diffusion: BlockStats, phi: float, kT: float = KT) -> BlockStats:
     """Single-sphere rotational friction kT / D_r0 (the periodic images change it at
     O((R/L)^3), below 1 % in an L = 8 box, and are left out)."""
+    if spin_diffusion.mean == 0.0:    # no torque ever reached the spin (gammaS = 0)
+        return BlockStats(math.inf, 0.0, spin_diffusion.nblocks)
     dr0 = spin_diffusion.mean / (1 - HINDRANCE_ROTATION * phi)
     dr0_se = spin_diffusion.sem / (1 - HINDRANCE_ROTATION * phi)
     return BlockStats(kT / dr0, kT * dr0_se / dr0**2, spin_diffusion.nblocks)
