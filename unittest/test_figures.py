@@ -46,23 +46,23 @@ def by_quantity(path):
 
 
 def test_calibration_quick(build, tmp_path):
-    """Single-colloid hydrodynamics with the calibrated set (short runs). Measured in the
-    quick run: drag ratio 1.011 +- 0.139, torque ratio 0.885 +- 0.064, eta_s 3.675 +- 0.076
-    (RPF) and 3.969 +- 0.204 (Lees-Edwards); the full calibration (doc/calibration.md)
-    gives drag 1.023 +- 0.025 and torque 0.921 +- 0.021, the torque deficit being the set's
-    known compromise between the two radii."""
+    """Single-colloid hydrodynamics with the calibrated set at its production step (fix
+    shardlow/rot, dt_production; short runs). Measured in the quick run: drag ratio
+    0.987 +- 0.056 (U = 0.3, 40 time units), torque ratio 0.874 +- 0.029 (Omega = 1, 20),
+    eta_s 3.711 +- 0.056 (RPF); the step study at the same step (doc/calibration.md,
+    "Hydrodynamics at the production step") gives drag 1.032 +- 0.019 and torque
+    0.943 +- 0.021."""
     out = run_example("calibration", tmp_path)
     rows = by_quantity(tmp_path / "calibration.csv")
     drag, drag_se = rows["drag_ratio"]
     torque, torque_se = rows["torque_ratio"]
-    # Stokes drag for R_colloid within 3 standard errors (no allowance: the full run finds
-    # no systematic deviation beyond its 2.5 %); the quick run resolves the drag to 14 %
-    assert abs(drag - 1) < 3 * drag_se, out
-    assert drag_se < 0.15, out
-    # the torque against the full calibration's ratio, within 3 combined standard errors
-    TORQUE_FULL, TORQUE_FULL_SE = 0.921, 0.021
-    assert abs(torque - TORQUE_FULL) < 3 * np.hypot(torque_se, TORQUE_FULL_SE), out
-    assert torque_se < 0.1, out
+    # each against the step study's value, within 3 combined standard errors
+    DRAG_RECORD, DRAG_RECORD_SE = 1.032, 0.019
+    TORQUE_RECORD, TORQUE_RECORD_SE = 0.943, 0.021
+    assert abs(drag - DRAG_RECORD) < 3 * np.hypot(drag_se, DRAG_RECORD_SE), out
+    assert drag_se < 0.08, out
+    assert abs(torque - TORQUE_RECORD) < 3 * np.hypot(torque_se, TORQUE_RECORD_SE), out
+    assert torque_se < 0.05, out
     # the solvent viscosity: RPF and Lees-Edwards agree, and RPF is the eta_s the set states
     (rpf, rpf_se), (le, le_se) = rows["eta_s_rpf"], rows["eta_s_le"]
     assert abs(rpf - le) < 3 * np.hypot(rpf_se, le_se), out

@@ -21,7 +21,7 @@ fix shardlow/rot; "mvv 0.0002" repeats the original calibration):
      temperatures or the error that stopped it.
 Force and torque on a driven colloid come from the momentum change of a heavy colloid
 (dpdrot.friction), so they include the impulses of fix shardlow/rot.
-The rc_cs that gives R_drag = 0.98 is interpolated from the scan (R_drag is the
+The rc_cs that gives R_drag = R_colloid is interpolated from the scan (R_drag is the
 translational Stokes radius, the quantity R_SE measures through Einstein's relation).
 Writes calibration.csv and calibration.png into out_dir and prints the comparison.
 Quick mode: the set's rc_cs only and short runs (a smoke test of every stage, about two
@@ -206,9 +206,9 @@ def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=No
         r_drag = drag_radius(zd.mean, eta, box=BOX)
         r_drag_se = r_drag * zd.sem / zd.mean        # K(R) makes this an upper bound
         print(f"rc_cs = {rc}: rotational friction {zr} -> R_rot {r_rot:.3f} +- {r_rot_se:.3f},"
-              f" over 8 pi eta (0.98)^3 {zr.mean / stokes_t:.3f} +- {zr.sem / stokes_t:.3f};"
+              f" over 8 pi eta R^3 {zr.mean / stokes_t:.3f} +- {zr.sem / stokes_t:.3f};"
               f" drag at U = {U}: friction {zd} -> R_drag {r_drag:.3f} +- {r_drag_se:.3f},"
-              f" over 6 pi eta 0.98 K {zd.mean / stokes_d:.3f} +- {zd.sem / stokes_d:.3f}")
+              f" over 6 pi eta R K {zd.mean / stokes_d:.3f} +- {zd.sem / stokes_d:.3f}")
         rows += [("R_rot", rc, r_rot, r_rot_se), ratio_row("torque_ratio", rc, zr, stokes_t),
                  ("R_drag", rc, r_drag, r_drag_se), ratio_row("drag_ratio", rc, zd, stokes_d)]
         radii.append((rc, r_rot, r_rot_se, r_drag, r_drag_se))
@@ -225,7 +225,7 @@ def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=No
     r_se_err = r_se * np.hypot(zt.sem / zt.mean, se_rpf / eta)
     print(f"free colloids (Green-Kubo, L = {m['gk_L']}): D_box {d_box}; D0 (Yeh-Hummer,"
           f" hindrance) {1 / zt.mean:.5f}; R_SE = kT / (6 pi eta_s D0) = {r_se:.3f} +-"
-          f" {r_se_err:.3f} (target {R_COLLOID}); rotational friction over 8 pi eta (0.98)^3"
+          f" {r_se_err:.3f} (target {R_COLLOID}); rotational friction over 8 pi eta R^3"
           f" {zr.mean / stokes_t:.3f} +- {zr.sem / stokes_t:.3f}")
     rows += [("D_box", rc_set, d_box.mean, d_box.sem),
              ("D0", rc_set, 1 / zt.mean, zt.sem / zt.mean**2), ("R_SE", rc_set, r_se, r_se_err),

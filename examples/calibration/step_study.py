@@ -14,7 +14,7 @@ the study, two independent measurements of the translational and rotational fric
 plus the linear response at the production step (three U, three Omega) and the standard
 set (gammaS = 0) at the production step. Each case runs in its own folder of out_dir and is
 skipped when its output exists, so an interrupted study resumes. Writes step_study.csv
-and step_study.png, and prints every friction over Stokes's value for R = 0.98.
+and step_study.png, and prints every friction over Stokes's value for R = R_colloid.
 """
 
 from __future__ import annotations
@@ -205,7 +205,7 @@ def report(rows, out, mode):
         for q, integ, dt, meth, drive, r, e, re in rows:
             fh.write(f"{q},{integ},{dt:g},{meth},{drive},{r:.5f},{e:.5f},"
                      f"{'' if re == '' else f'{re:.3f}'}\n")
-    print("frictions over Stokes's value for R = 0.98 (drag: 6 pi eta R, driven with Hasimoto's"
+    print(f"frictions over Stokes's value for R = {R_COLLOID} (drag: 6 pi eta R, driven with Hasimoto's"
           " K; torque: 8 pi eta R^3); standard set against its own eta_s (stick = 1,"
           " slip drag = 2/3)")
     for q, integ, dt, meth, drive, r, e, re in sorted(rows, key=lambda r: (r[0], r[1], r[2])):
@@ -243,7 +243,7 @@ def report(rows, out, mode):
         ax.set_xlabel("time step")
         ax.set_title(q)
         ax.legend(fontsize=7)
-    axes[0].set_ylabel("friction / Stokes (R = 0.98)")
+    axes[0].set_ylabel(f"friction / Stokes (R = {R_COLLOID})")
     fig.suptitle(f"Colloid friction against the time step ({mode})")
     fig.tight_layout()
     fig.savefig(out / "step_study.png", dpi=120)
