@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Set up everything DPD-ROT needs on a fresh Debian machine (root, no stdin):
-#   1. Debian packages (compiler, MPI, Eigen, Random123, GoogleTest, Python stack);
+#   1. Debian packages (compiler, MPI, Eigen, Random123, GoogleTest, libyaml, Python stack);
 #   2. LAMMPS 4 Feb 2025 from Debian's source archive, checksum-verified, built with
-#      PLUGIN, DPD-BASIC, DPD-REACT and OPENMP into a cache outside the clone;
-#   3. the plugin itself (build/dpdrotplugin.so) and the launcher build/lmp.
+#      PLUGIN, DPD-BASIC, DPD-REACT and OPENMP into a cache outside the clone, plus
+#      LAMMPS's force-style test harness sources (unittest/force-styles) from the same
+#      verified tarball;
+#   3. the plugin itself (build/dpdrotplugin.so), the launcher build/lmp and the tests.
 # A second run finds the cached LAMMPS by its stamp file and takes seconds.
 set -euo pipefail
 
@@ -23,7 +25,8 @@ SECONDS=0
 
 # ---- 1. Debian packages --------------------------------------------------------------
 debs="g++ cmake ninja-build pkg-config dpkg-dev xz-utils ca-certificates
-      libopenmpi-dev openmpi-bin libeigen3-dev librandom123-dev libgtest-dev
+      libopenmpi-dev openmpi-bin libeigen3-dev librandom123-dev libgtest-dev libgmock-dev
+      libyaml-dev
       python3 python3-numpy python3-scipy python3-matplotlib python3-pytest python3-pytest-xdist"
 missing=""
 for p in $debs; do
@@ -126,6 +129,22 @@ else
   log "LAMMPS installed in $prefix"
 fi
 ln -sfn "$prefix" "$cache/lammps-current"
+
+# ---- 2b. LAMMPS's force-style test harness (unittest/force-styles) -------------------
+# Its sources come from the same checksum-verified tarball; they are unpacked once
+# beside the cached install, whose build kept only src, python and cmake.
+harness=$prefix/share/lammps-src/unittest/force-styles
+if [ ! -f "$harness/test_pair_style.cpp" ]; then
+  fetch_lammps_source
+  log "unpacking LAMMPS's force-style test harness from $LAMMPS_ORIG"
+  mkdir -p "$prefix/share/lammps-src/unittest"
+  unpack=$(mktemp -d "$prefix/share/lammps-src/unittest/.unpack.XXXXXX")
+  tar -xJf "$cache/download/$LAMMPS_ORIG" -C "$unpack" --strip-components=2 \
+    "lammps-$LAMMPS_VERSION/unittest/force-styles"
+  rm -rf "$harness"
+  mv "$unpack/force-styles" "$harness"
+  rmdir "$unpack"
+fi
 
 # ---- 3. the plugin ----------------------------------------------------------------------
 log "building the DPD-ROT plugin"
