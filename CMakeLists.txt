@@ -107,3 +107,9 @@ if(DPDROT_TESTS)
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(pytest PROPERTIES ENVIRONMENT "DPDROT_BUILD=${CMAKE_BINARY_DIR}" TIMEOUT 3000)
 endif()
+
+# --- LAMMPS's force-style test harness (test_pair_style, test_fix_timestep) -------------
+option(DPDROT_HARNESS "Build and run LAMMPS's force-style harness on the plugin's styles" ON)
+if(DPDROT_TESTS AND DPDROT_HARNESS)
+  add_subdirectory(unittest/force-styles)
+endif()
