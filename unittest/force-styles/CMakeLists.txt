@@ -49,15 +49,22 @@ set(HARNESS_ENVIRONMENT
   "LD_LIBRARY_PATH=${LAMMPS_LIBDIR}"
   "OMP_PROC_BIND=false")
 
+# A harness test whose prerequisites are missing (e.g. the plugin did not load) is skipped
+# by gtest with exit status 0; require at least one passed gtest so that it fails instead.
+function(add_harness_test name tool yaml)
+  add_test(NAME ${name} COMMAND ${tool} ${yaml})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${HARNESS_ENVIRONMENT}" TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] [1-9][0-9]* tests?\\."
+    FAIL_REGULAR_EXPRESSION "\\[  FAILED  \\]")
+endfunction()
+
 file(GLOB HARNESS_PAIR_TESTS CONFIGURE_DEPENDS ${HARNESS_INPUT_FOLDER}/pair-*.yaml)
 foreach(yaml ${HARNESS_PAIR_TESTS})
   string(REGEX REPLACE "^.*/pair-(.*)\\.yaml$" "Harness:PairStyle:\\1" tname ${yaml})
-  add_test(NAME ${tname} COMMAND test_pair_style ${yaml})
-  set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${HARNESS_ENVIRONMENT}" TIMEOUT 600)
+  add_harness_test(${tname} test_pair_style ${yaml})
 endforeach()
 file(GLOB HARNESS_FIX_TESTS CONFIGURE_DEPENDS ${HARNESS_INPUT_FOLDER}/fix-timestep-*.yaml)
 foreach(yaml ${HARNESS_FIX_TESTS})
   string(REGEX REPLACE "^.*/fix-timestep-(.*)\\.yaml$" "Harness:FixTimestep:\\1" tname ${yaml})
-  add_test(NAME ${tname} COMMAND test_fix_timestep ${yaml})
-  set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${HARNESS_ENVIRONMENT}" TIMEOUT 600)
+  add_harness_test(${tname} test_fix_timestep ${yaml})
 endforeach()
