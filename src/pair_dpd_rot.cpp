@@ -25,6 +25,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -257,15 +258,21 @@ void PairDPDRot::init_style()
 
 void PairDPDRot::check_periodic_images()
 {
+  // the largest cutoff of this style's own type pairs: under pair_style hybrid the
+  // sub-style's Pair::init() never runs, so cutforce is not set there
+  double cutmax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j]) cutmax = std::max(cutmax, cut[i][j]);
   double width[3];
   box_widths(domain, width);
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   for (int d = 0; d < 3; d++)
-    if (periodic[d] && width[d] < 2.0 * cutforce)
+    if (periodic[d] && width[d] < 2.0 * cutmax)
       error->all(FLERR,
                  "Pair style dpd/rot needs periodic box widths of at least twice the cutoff "
                  "({}), found {} along {}: a pair's periodic images would share their noise",
-                 cutforce, width[d], "xyz"[d]);
+                 cutmax, width[d], "xyz"[d]);
   box_checked = true;
 }
 

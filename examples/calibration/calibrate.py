@@ -3,6 +3,7 @@
 
   /usr/bin/python3 examples/calibration/calibrate.py [quick|full] [nprocs] [out_dir]
                                                     [integrator] [dt]
+(nprocs: MPI ranks of the solvent runs; the one-colloid runs use one rank)
 
 Measures, for the parameter set potentials/suspension.lmp, with the colloid runs at the
 given integrator and step (default: the production step of the set, dt_production with
@@ -181,7 +182,9 @@ def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=No
     out = Path(out_dir or REPO / f"build/examples/calibration-{mode}")
     out.mkdir(parents=True, exist_ok=True)
     build = Build.find()
-    print(f"colloid runs: fix {integrator}/rot at dt = {dt}")
+    # the small colloid boxes run on one rank: fix shardlow/rot's sweep communicates per
+    # colour, and on two ranks an L = 8 box ran 13 times slower than on one
+    print(f"colloid runs: fix {integrator}/rot at dt = {dt}, one rank")
     rows = [("dt", integrator, dt, "")]
 
     eta_rpf, se_rpf, eta_le, se_le = solvent_viscosity(build, out, m, nprocs)
@@ -197,12 +200,10 @@ def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=No
     U = m["drag_speed"]
     radii = []
     for rc in m["rc_scan"] or (rc_set,):
-        zr = torque(out / f"torque_rc{rc}", integrator, dt, 1.0, m["torque_time"], rc=rc,
-                    nprocs=nprocs)
+        zr = torque(out / f"torque_rc{rc}", integrator, dt, 1.0, m["torque_time"], rc=rc)
         r_rot = torque_radius(zr.mean, eta)
         r_rot_se = r_rot * zr.sem / zr.mean / 3
-        zd = drag(out / f"drag_rc{rc}_U{U}", integrator, dt, U, m["drag_time"], rc=rc,
-                  nprocs=nprocs)
+        zd = drag(out / f"drag_rc{rc}_U{U}", integrator, dt, U, m["drag_time"], rc=rc)
         r_drag = drag_radius(zd.mean, eta, box=BOX)
         r_drag_se = r_drag * zd.sem / zd.mean        # K(R) makes this an upper bound
         print(f"rc_cs = {rc}: rotational friction {zr} -> R_rot {r_rot:.3f} +- {r_rot_se:.3f},"
@@ -214,13 +215,13 @@ def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=No
         radii.append((rc, r_rot, r_rot_se, r_drag, r_drag_se))
 
     std = torque(out / "torque_standard", integrator, dt, 1.0, 2.0,
-                 set_file="suspension_standard.lmp", nprocs=nprocs)
+                 set_file="suspension_standard.lmp")
     print(f"standard DPD (gammaS = 0): rotational friction of the turning colloid {std}"
           " (no shear friction, no torque)")
     rows.append(("torque_standard", rc_set, std.mean, std.sem))
 
     zt, zr, d_box, (t, msd) = free_colloids(out / "free_colloids", integrator, dt, m["gk_time"],
-                                            L=m["gk_L"], phi=m["gk_phi"], nprocs=nprocs)
+                                            L=m["gk_L"], phi=m["gk_phi"])
     r_se = stokes_einstein_radius(1 / zt.mean, eta)
     r_se_err = r_se * np.hypot(zt.sem / zt.mean, se_rpf / eta)
     print(f"free colloids (Green-Kubo, L = {m['gk_L']}): D_box {d_box}; D0 (Yeh-Hummer,"
@@ -232,7 +233,7 @@ def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=No
              ratio_row("torque_ratio_gk", rc_set, zr, stokes_t)]
 
     names = dict(c_ts="solvent", c_rs="solvent spin", c_tc="colloid", c_rc="colloid spin")
-    for step, res in stability(out, m, integrator, nprocs):
+    for step, res in stability(out, m, integrator, 1):
         if isinstance(res, str):
             print(f"dt = {step}: phi = 0.3 suspension stopped: {res}")
             rows.append(("stable", step, 0, ""))
