@@ -39,7 +39,7 @@ def main(run_dir=".", mode="quick"):
     ax.legend()
     ax.set_title("Conservative forces (cf. paper Fig. 1)")
     fig.say("the exponential laws are steeper near contact than the linear one, as in the paper")
-    fig.save(["pair", "r_over_rc", "F_over_a"], rows, fmt=["s", ".6g", ".10g"])
+    fig.save(["pair", "r_over_rc", "F_over_a"], rows, fmt=["s", ".10g", ".10g"])
 
 
 if __name__ == "__main__":
