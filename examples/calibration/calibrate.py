@@ -40,8 +40,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "python"))
 
-import matplotlib  # noqa: E402
-
+from dpdrot.figure import Figure  # noqa: E402
 from dpdrot import Build, LammpsError, block_average, parse_thermo, run_deck  # noqa: E402
 from dpdrot import read_dump_frames  # noqa: E402
 from dpdrot.friction import (colloid_inertia, driven_friction, green_kubo,  # noqa: E402
@@ -51,9 +50,6 @@ from dpdrot.hydro import (drag_radius, hasimoto_factor, stokes_einstein_radius, 
 from dpdrot.params import ETA_S, R_COLLOID, value  # noqa: E402
 from dpdrot.runner import read_ave_time  # noqa: E402
 from dpdrot.solvent import lees_edwards_run, rpf  # noqa: E402
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 BOX = 8.0                 # side of the one-colloid boxes (torque, drag)
@@ -254,12 +250,8 @@ def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=No
               f"rc_cs = {rc_pick:.3f} (the set uses {rc_set})")
         rows.append(("rc_cs_for_R_target", "", rc_pick, ""))
 
-    with open(out / "calibration.csv", "w") as fh:
-        # parameter: rc_cs, or dt for the stability rows, or the integrator for the dt row
-        fh.write("quantity,parameter,value,stderr\n")
-        fh.writelines(f"{q},{rc},{v:.6g},{e if e == '' else f'{e:.3g}'}\n"
-                      for q, rc, v, e in rows)
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6))
+    fig = Figure(out, "calibration", f"Colloid calibration ({mode}, {integrator} dt = {dt})")
+    ax1, ax2 = fig.axes(2, figsize=(9, 3.6), suptitle=fig.title)
     ax1.errorbar(radii[:, 0], radii[:, 1], radii[:, 2], fmt="o-", label="R_rot (torque)")
     ax1.errorbar(radii[:, 0], radii[:, 3], radii[:, 4], fmt="s-", label="R_drag (Hasimoto)")
     ax1.axhline(R_COLLOID, color="k", ls=":", label=f"{R_COLLOID}")
@@ -271,10 +263,9 @@ def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=No
     ax2.set_xlabel("t")
     ax2.set_ylabel("MSD")
     ax2.legend()
-    fig.suptitle(f"Colloid calibration ({mode}, {integrator} dt = {dt})")
-    fig.tight_layout()
-    fig.savefig(out / "calibration.png", dpi=120)
-    print(f"wrote {out / 'calibration.csv'} and {out / 'calibration.png'}")
+    # parameter: rc_cs, or dt for the stability rows, or the integrator for the dt row
+    fig.save(["quantity", "parameter", "value", "stderr"],
+             [(q, str(rc), f"{v:.6g}", e if e == "" else f"{e:.3g}") for q, rc, v, e in rows])
 
 
 if __name__ == "__main__":

@@ -30,17 +30,13 @@ REPO = HERE.parents[1]
 sys.path.insert(0, str(REPO / "python"))
 sys.path.insert(0, str(HERE))
 
-import matplotlib  # noqa: E402
-
 from calibrate import BOX, drag, free_colloids, torque  # noqa: E402
+from dpdrot.figure import Figure  # noqa: E402
 from dpdrot import Build  # noqa: E402
 from dpdrot.hydro import HASIMOTO_XI, drag_radius, stokes_einstein_radius  # noqa: E402
 from dpdrot.solvent import diffusion as solvent_diffusion  # noqa: E402
 from dpdrot.hydro import hasimoto_factor  # noqa: E402
 from dpdrot.params import ETA_S, ETA_S_STANDARD, R_COLLOID, SOLVENT_DENSITY, value  # noqa: E402
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 PRODUCTION = ("shardlow", value("dt_production"))
 STEPS = [("mvv", 0.0002), ("shardlow", 0.0002), ("shardlow", 0.001), ("shardlow", 0.002),
@@ -200,11 +196,7 @@ def step_trend(rows, quantity, drive):
 
 
 def report(rows, out, mode):
-    with open(out / "step_study.csv", "w") as fh:
-        fh.write("quantity,integrator,dt,method,drive,value,stderr,reynolds\n")
-        for q, integ, dt, meth, drive, r, e, re in rows:
-            fh.write(f"{q},{integ},{dt:g},{meth},{drive},{r:.5f},{e:.5f},"
-                     f"{'' if re == '' else f'{re:.3f}'}\n")
+    fig = Figure(out, "step_study", f"Colloid friction against the time step ({mode})")
     print(f"frictions over Stokes's value for R = {R_COLLOID} (drag: 6 pi eta R, driven with Hasimoto's"
           " K; torque: 8 pi eta R^3); standard set against its own eta_s (stick = 1,"
           " slip drag = 2/3)")
@@ -226,7 +218,7 @@ def report(rows, out, mode):
             print(f"    dt {dt:<7g}: friction {100 * dev:+.1f} +- {100 * dev_se:.1f} %, "
                   f"hydrodynamic radius {100 * r_dev:+.1f} +- {100 * abs(r_dev * dev_se / dev):.1f} %"
                   " from its dt -> 0 value")
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True)
+    axes = fig.axes(2, figsize=(9, 3.6), suptitle=fig.title, sharey=True)
     for ax, q in zip(axes, ("drag", "torque")):
         for meth, marker in (("driven", "o"), ("GK", "s")):
             sel = [r for r in rows if r[0] == q and r[3] == meth and r[1] == "shardlow"
@@ -244,10 +236,9 @@ def report(rows, out, mode):
         ax.set_title(q)
         ax.legend(fontsize=7)
     axes[0].set_ylabel(f"friction / Stokes (R = {R_COLLOID})")
-    fig.suptitle(f"Colloid friction against the time step ({mode})")
-    fig.tight_layout()
-    fig.savefig(out / "step_study.png", dpi=120)
-    print(f"wrote {out / 'step_study.csv'} and {out / 'step_study.png'}")
+    fig.save(["quantity", "integrator", "dt", "method", "drive", "value", "stderr", "reynolds"],
+             [(q, integ, f"{dt:g}", meth, str(drive), f"{r:.5f}", f"{e:.5f}",
+               "" if re == "" else f"{re:.3f}") for q, integ, dt, meth, drive, r, e, re in rows])
 
 
 if __name__ == "__main__":

@@ -33,6 +33,7 @@ class Figure:
         self.name = name
         self.png = self.run / f"{name}.png"
         self.csv = self.run / f"{name}.csv"
+        self.title = title
         self.fig = None
         print(title)
 
@@ -53,8 +54,11 @@ class Figure:
             text += ")"
         self.say(text)
 
-    def axes(self, ncols: int = 1, figsize=(5, 4)):
-        self.fig, ax = plt.subplots(1, ncols, figsize=figsize)
+    def axes(self, ncols: int = 1, figsize=(5, 4), suptitle=None, **subplots):
+        """The figure's axes (one row of ncols); further keywords go to plt.subplots."""
+        self.fig, ax = plt.subplots(1, ncols, figsize=figsize, **subplots)
+        if suptitle:
+            self.fig.suptitle(suptitle)
         return ax
 
     def save(self, columns, rows, fmt=None):
