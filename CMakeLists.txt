@@ -27,6 +27,13 @@ set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (top or src/); default L
 option(DPDROT_TESTS "Build the C++ unit tests" ON)
 
 # --- LAMMPS: settings (LAMMPS_SMALLBIG, MPI) from its exported target ------------
+# a new LAMMPS_PREFIX (setup's cache key changed) must not keep the LAMMPS found before
+if(NOT "${LAMMPS_PREFIX}" STREQUAL "${DPDROT_CONFIGURED_PREFIX}")
+  unset(LAMMPS_DIR CACHE)
+  unset(LAMMPS_BINARY CACHE)
+  unset(LAMMPS_HARNESS_DIR CACHE)
+  set(DPDROT_CONFIGURED_PREFIX "${LAMMPS_PREFIX}" CACHE INTERNAL "LAMMPS_PREFIX of the last configure")
+endif()
 find_package(LAMMPS CONFIG REQUIRED HINTS ${LAMMPS_PREFIX}/lib/cmake/LAMMPS)
 get_filename_component(LAMMPS_INSTALL_PREFIX ${LAMMPS_DIR}/../../.. ABSOLUTE)
 if(NOT LAMMPS_SOURCE_DIR)

@@ -2,7 +2,8 @@
 # Set up everything DPD-ROT needs on a fresh Debian machine (root, no stdin):
 #   1. Debian packages (compiler, MPI, Eigen, Random123, GoogleTest, libyaml, Python stack);
 #   2. LAMMPS 4 Feb 2025 from Debian's source archive, checksum-verified, built with
-#      PLUGIN, DPD-BASIC, DPD-REACT and OPENMP into a cache outside the clone, plus
+#      PLUGIN, DPD-BASIC, DPD-REACT, OPENMP and MOLECULE (the molecular system of LAMMPS's
+#      fix test harness) into a cache outside the clone, plus
 #      LAMMPS's force-style test harness sources (unittest/force-styles) from the same
 #      verified tarball;
 #   3. the plugin itself (build/dpdrotplugin.so), the launcher build/lmp and the tests.
@@ -14,7 +15,7 @@ LAMMPS_VERSION=4Feb2025
 LAMMPS_DEB_VERSION=20250204+dfsg.1-2
 LAMMPS_ORIG=lammps_20250204+dfsg.1.orig.tar.xz
 LAMMPS_SHA256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
-LAMMPS_PACKAGES="PLUGIN DPD-BASIC DPD-REACT OPENMP"
+LAMMPS_PACKAGES="PLUGIN DPD-BASIC DPD-REACT OPENMP MOLECULE"
 cache=${DPDROT_CACHE:-$HOME/.cache/dpdrot}
 # The cache key changes whenever the LAMMPS configuration below changes.
 key=$(printf '%s %s v2' "$LAMMPS_SHA256" "$LAMMPS_PACKAGES" | sha256sum | cut -c1-12)

@@ -457,6 +457,18 @@ bool exact_pair_impulse(const Kind &kind, const PairCoeffs &c, double kT, double
   return c.gammaC > 0.0 || (kind.shear && c.gammaS > 0.0);
 }
 
+// friction-only coefficients of one type pair (no conservative force), kT = 1
+PairCoeffs friction_coeffs(double gammaC, double gammaS, double s, double rc)
+{
+  PairCoeffs c;
+  c.gammaC = gammaC;
+  c.gammaS = gammaS;
+  c.s = s;
+  c.rc = rc;
+  c.finalize(1.0);
+  return c;
+}
+
 PairState pair_state(const Vector3d &del, const TwoSpheres &b, const double xi_par,
                      const Vector3d &xi)
 {
@@ -481,12 +493,7 @@ PairState pair_state(const Vector3d &del, const TwoSpheres &b, const double xi_p
 TEST(ExactPairUpdate, ModeVariancesMomentumAndAngularMomentum)
 {
   // a solvent (R 0.27, m 1) and a colloid (R 0.98, m 11.8) with the paper's frictions
-  PairCoeffs c;
-  c.gammaC = 500.0;
-  c.gammaS = 1800.0;
-  c.s = 0.25;
-  c.rc = 1.33;
-  c.finalize(1.0);
+  const PairCoeffs c = friction_coeffs(500.0, 1800.0, 0.25, 1.33);
   const double kT = 1.0, ri = 0.27, rj = 0.98;
   const Vector3d del(0.7, -0.5, 0.6);
   const Vector3d e = del.normalized();
@@ -544,12 +551,7 @@ TEST(ExactPairUpdate, ModeVariancesMomentumAndAngularMomentum)
 
 TEST(ExactPairUpdate, StationaryAndSmallStepLimit)
 {
-  PairCoeffs c;
-  c.gammaC = 4.5;
-  c.gammaS = 4.5;
-  c.s = 0.25;
-  c.rc = 1.0;
-  c.finalize(1.0);
+  const PairCoeffs c = friction_coeffs(4.5, 4.5, 0.25, 1.0);
   const double R = 0.27, m = 1.0, I = 0.4 * m * R * R;
   const Vector3d del(0.3, 0.4, -0.2);
   const Vector3d e = del.normalized();

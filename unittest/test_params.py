@@ -9,13 +9,13 @@ import pytest
 
 from dpdrot import parse_thermo, run_deck
 from dpdrot import params
-from dpdrot.params import PROVISIONAL_SET, SHIPPED_SET, STANDARD_SET
+from dpdrot.params import COLLOID_STANDARD_SET, PROVISIONAL_SET, SHIPPED_SET, STANDARD_SET
 
 # a claim of a value: "name = 1.2", "a = 600", "rc 1.32"-like numbers after '=' or ':'
 CLAIM = re.compile(r"[=:]\s*[-+]?\d")
 
 
-@pytest.mark.parametrize("path", [SHIPPED_SET, STANDARD_SET, PROVISIONAL_SET],
+@pytest.mark.parametrize("path", [SHIPPED_SET, STANDARD_SET, COLLOID_STANDARD_SET, PROVISIONAL_SET],
                          ids=lambda p: p.name)
 def test_comment_lines_state_no_values(path):
     # values and their sources stand on the command lines; a comment-only line that said
@@ -26,9 +26,10 @@ def test_comment_lines_state_no_values(path):
 
 
 def test_every_value_line_names_its_source():
-    # in the shipped set every variable but the two switches says where it comes from
+    # in the shipped set every variable but the switches says where it comes from
     for line in SHIPPED_SET.read_text().splitlines():
-        if line.startswith("variable") and line.split()[1] not in ("seed", "shear"):
+        if line.startswith("variable") and line.split()[1] not in ("seed", "shear",
+                                                                   "shear_colloid"):
             assert re.search(r"#\s*(published|calibrated|conventional|measured|solvent|the same)",
                              line), line
 
@@ -41,6 +42,7 @@ def test_params_reads_the_shipped_values():
     assert params.ETA_S_STANDARD == table["eta_s_standard"]
     # override semantics of index variables: the first definition wins
     assert params.value("shear", STANDARD_SET) == 0.0
+    assert params.value("shear_colloid", COLLOID_STANDARD_SET) == 0.0
     assert params.colloid_volume() == pytest.approx(4 / 3 * np.pi * params.R_COLLOID**3)
 
 
@@ -50,13 +52,19 @@ def test_pair_lines_substitute_every_variable():
         assert "$" not in text and "v_" not in text
     standard = params.coefficients(STANDARD_SET)
     assert standard and all(c["gammaS"] == 0.0 for c in standard.values())
+    # colloid-standard: the solvent pair keeps its shear friction, the colloid pairs lose it
+    shipped, colloid_std = params.coefficients(), params.coefficients(COLLOID_STANDARD_SET)
+    assert set(colloid_std) == set(shipped)
+    for pair, c in colloid_std.items():
+        assert c["gammaS"] == (shipped[pair]["gammaS"] if 2 not in pair else 0.0)
+        assert c["gammaC"] == shipped[pair]["gammaC"] and c["a"] == shipped[pair]["a"]
     assert params.pair_lines(seed=99).splitlines()[0].split()[-1] == "99"
 
 
 def test_lammps_reads_what_params_reads(build, tmp_path):
     # write_coeff gives the coefficients as LAMMPS holds them after including each set;
     # print gives the variables: both must equal what dpdrot.params parsed
-    for path in (SHIPPED_SET, STANDARD_SET, PROVISIONAL_SET):
+    for path in (SHIPPED_SET, STANDARD_SET, COLLOID_STANDARD_SET, PROVISIONAL_SET):
         out = tmp_path / path.stem
         proc = run_deck(f"""plugin load {build.plugin}
 units lj

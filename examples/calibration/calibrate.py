@@ -48,7 +48,7 @@ from dpdrot.friction import (colloid_inertia, driven_friction, green_kubo,  # no
 from dpdrot.hydro import (drag_radius, hasimoto_factor, stokes_einstein_radius,  # noqa: E402
                           torque_radius)
 from dpdrot.params import ETA_S, R_COLLOID, value  # noqa: E402
-from dpdrot.runner import read_ave_time  # noqa: E402
+from dpdrot.runner import read_ave_time, run_resumable  # noqa: E402
 from dpdrot.solvent import lees_edwards_run, rpf  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
@@ -74,15 +74,8 @@ STABILITY_STEPS = {"mvv": (0.0002, 0.0003, 0.0004, 0.0005),
 
 
 def run(deck, path, nprocs=1, **variables):
-    """Run a deck unless the same deck with the same variables has finished in path (an
-    interrupted study resumes); returns the folder."""
-    variables = {"potentials": REPO / "potentials", "examples": REPO / "examples", **variables}
-    marker, signature = path / "done", f"{deck} {sorted(variables.items())}\n"
-    if marker.exists() and marker.read_text() == signature:
-        return path
-    run_deck(HERE / deck, path, nprocs=nprocs, variables=variables, timeout=6 * 3600)
-    marker.write_text(signature)
-    return path
+    """A deck of this folder, resumable (dpdrot.runner.run_resumable)."""
+    return run_resumable(HERE / deck, path, nprocs, **variables)
 
 
 def colloid_mass(path):

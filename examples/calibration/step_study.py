@@ -12,7 +12,8 @@ the study, two independent measurements of the translational and rotational fric
             autocorrelations (dpdrot.friction.green_kubo), Yeh-Hummer and O(phi)
             hindrance corrections;
 plus the linear response at the production step (three U, three Omega) and the standard
-set (gammaS = 0) at the production step. Each case runs in its own folder of out_dir and is
+set (gammaS = 0) and the colloid-standard set (gammaS = 0 for the colloid pairs only) at the
+production step. Each case runs in its own folder of out_dir and is
 skipped when its output exists, so an interrupted study resumes. Writes step_study.csv
 and step_study.png, and prints every friction over Stokes's value for R = R_colloid.
 """
@@ -45,6 +46,9 @@ STEPS = [("mvv", 0.0002), ("shardlow", 0.0002), ("shardlow", 0.001), ("shardlow"
 # run lengths in time units: (drag at U = 0.3, torque at Omega = 1, GK) per dt; the driven
 # error is sqrt(2 kT zeta / T) / (zeta U), independent of dt; the GK error of D falls as
 # 1 / sqrt(T)
+# the readings of "standard DPD" at the production step: (set, its solvent's eta_s, label)
+READINGS = {"std": ("suspension_standard.lmp", ETA_S_STANDARD, "standard"),
+            "cstd": ("suspension_colloid_standard.lmp", ETA_S, "colloid_standard")}
 MODES = {
     "quick": dict(steps=[PRODUCTION], drag=40, torque=20, gk=200, speeds=(), omegas=(),
                   standard=False),
@@ -118,11 +122,11 @@ def main(mode="quick", workers="2", out_dir=None):
         cases.append((("torque", *PRODUCTION, omega), run_torque,
                       (out, *PRODUCTION, omega, m["torque"] * max(1.0, (1 / omega) ** 2))))
     if m["standard"]:
-        cases += [(("std_drag",), run_drag, (out, *PRODUCTION, 0.3, m["drag"],
-                                         "suspension_standard.lmp", "std")),
-                  (("std_gk",), run_free, (out, *PRODUCTION, gk_time[PRODUCTION[1]],
-                                                "suspension_standard.lmp", "std",
-                                                ETA_S_STANDARD))]
+        for name, (set_file, eta, _) in READINGS.items():
+            cases += [((name, "drag"), run_drag, (out, *PRODUCTION, 0.3, m["drag"], set_file,
+                                                  name)),
+                      ((name, "gk"), run_free, (out, *PRODUCTION, gk_time[PRODUCTION[1]],
+                                                set_file, name, eta))]
     # arguments are (out, integrator, dt, [drive,] time, ...): steps = time / dt
     cases.sort(key=lambda c: -c[2][3 if c[1] is run_free else 4] / c[2][2])
     with ThreadPoolExecutor(int(workers)) as pool:
@@ -148,16 +152,17 @@ def main(mode="quick", workers="2", out_dir=None):
         elif key[0] == "torque":
             add("torque", key[1], key[2], "driven", key[3], res, stokes_torque(),
                 SOLVENT_DENSITY * key[3] * R_COLLOID**2 / ETA_S)
-        elif key[0] == "std_drag":
-            add("drag_standard", *PRODUCTION, "driven", 0.3, res,
-                stokes_drag(ETA_S_STANDARD) * K, SOLVENT_DENSITY * 0.3 * R_COLLOID / ETA_S_STANDARD)
-        elif key[0] == "std_gk":
-            add("drag_standard", *PRODUCTION, "GK", "", res[0], stokes_drag(ETA_S_STANDARD), "")
+        elif key[0] in READINGS and key[1] == "drag":
+            _, eta, label = READINGS[key[0]]
+            add(f"drag_{label}", *PRODUCTION, "driven", 0.3, res, stokes_drag(eta) * K,
+                SOLVENT_DENSITY * 0.3 * R_COLLOID / eta)
+        elif key[0] in READINGS and key[1] == "gk":
+            _, eta, label = READINGS[key[0]]
+            add(f"drag_{label}", *PRODUCTION, "GK", "", res[0], stokes_drag(eta), "")
             if np.isfinite(res[1].mean):
-                add("torque_standard", *PRODUCTION, "GK", "", res[1],
-                    stokes_torque(ETA_S_STANDARD), "")
+                add(f"torque_{label}", *PRODUCTION, "GK", "", res[1], stokes_torque(eta), "")
             else:
-                print("standard set: the colloid spins never change (no torque reaches them)")
+                print(f"{label} set: the colloid spins never change (no torque reaches them)")
         elif key[0] == "solvent":
             series, d0, d0_se, slope, slope_se = res
             for L, D, se in series:

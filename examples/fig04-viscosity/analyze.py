@@ -15,7 +15,13 @@ from dpdrot import block_average, ratio_error, read_ave_time  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.rheology import EMPIRICAL, PHI_M, bicerano, lees_edwards_viscosity  # noqa: E402
 
-LABELS = {"rot": "DPD-ROT (rotation, calibrated set)", "std": "standard DPD (gammaS = 0)"}
+LABELS = {"rot": "DPD-ROT (rotation, calibrated set)", "std": "standard DPD (gammaS = 0)",
+          "frozen": "colloid spins frozen (gammaS kept)",
+          "colloid-std": "gammaS = 0 for the colloid pairs only"}
+MARKERS = {"rot": "o", "std": "s", "frozen": "^", "colloid-std": "D"}
+# the series whose solvent is another series' solvent (their solvent pairs are the
+# rotational model's)
+SOLVENT_SERIES = {"frozen": "rot", "colloid-std": "rot"}
 
 
 def read_cases(run):
@@ -55,7 +61,8 @@ def main(run_dir=".", mode="quick"):
     for c in cases:
         if c["nc"] == 0:
             continue
-        ref_sol = solvent_of.get((c["series"], c["dt"]), solvent_of.get(c["series"]))
+        own = SOLVENT_SERIES.get(c["series"], c["series"])
+        ref_sol = solvent_of.get((own, c["dt"]), solvent_of.get(own))
         if ref_sol is None:
             raise SystemExit(f"fig04: no solvent case of series {c['series']}")
         c["eta_r"], c["eta_r_se"] = ratio_error(c["eta"], c["eta_se"], ref_sol["eta"],
@@ -80,7 +87,7 @@ def main(run_dir=".", mode="quick"):
         key = (c["series"], round(c["phi"], 3))
         c["main"] = key not in seen
         seen.add(key)
-    for series, marker in (("rot", "o"), ("std", "s")):
+    for series, marker in MARKERS.items():
         for main, style in ((True, dict(fmt=marker, label=LABELS[series])),
                             (False, dict(fmt=marker, mfc="none", label=f"{series}: Pe / dt checks"))):
             pts = [c for c in rows if c["series"] == series and c["main"] == main]

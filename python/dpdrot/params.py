@@ -14,6 +14,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[2]
 SHIPPED_SET = REPO / "potentials" / "suspension.lmp"
 STANDARD_SET = REPO / "potentials" / "suspension_standard.lmp"
+# gammaS = 0 for the colloid pairs only (the solvent keeps its rotational friction)
+COLLOID_STANDARD_SET = REPO / "potentials" / "suspension_colloid_standard.lmp"
 # the provisional (pre-calibration) set that the tests and the benchmark records use
 PROVISIONAL_SET = REPO / "potentials" / "provisional.lmp"
 

@@ -77,6 +77,21 @@ def run_deck(deck: str | Path, cwd: str | Path, nprocs: int = 1, variables: dict
     return proc
 
 
+def run_resumable(deck: Path, path: str | Path, nprocs: int = 1, timeout: float = 6 * 3600,
+                  **variables) -> Path:
+    """Run a deck file in path unless the same deck with the same variables has finished
+    there (its `done` marker holds both), so that an interrupted study resumes where it
+    stopped; the repository's potentials/ and examples/ are passed as -var. Returns path."""
+    path = Path(path)
+    variables = {"potentials": REPO / "potentials", "examples": REPO / "examples", **variables}
+    marker, signature = path / "done", f"{Path(deck).name} {sorted(variables.items())}\n"
+    if marker.exists() and marker.read_text() == signature:
+        return path
+    run_deck(Path(deck), path, nprocs=nprocs, variables=variables, timeout=timeout)
+    marker.write_text(signature)
+    return path
+
+
 # the readers lived here before readers.py; scripts that import them from runner still work
 from .readers import (loop_times, parse_thermo, read_ave_chunk, read_ave_time,  # noqa: E402,F401
                       read_dump_box, read_dump_frames, read_pair_table)

@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""Figure 4's recorded studies, one LAMMPS process per case of in.fig04, resumable.
+
+  /usr/bin/python3 examples/fig04-viscosity/study.py PLAN [workers] [out_dir]
+
+PLAN
+  readings   : the readings of "DPD without the angular terms" against the rotational
+               model at L = 10: series rot, std (gammaS = 0 everywhere), frozen (colloid
+               spins not integrated) and colloid-std (gammaS = 0 for the colloid pairs
+               only), phi = 0.05 (the dilute limit), 0.1-0.5, and the two solvents;
+  zero-shear : the rotational model at phi = 0.4, 0.5, 0.6, Pe = 0.25-2 (the plateau).
+Every case runs in its own folder of out_dir (default build/examples/fig04-PLAN) and is
+skipped when it has finished there with the same variables, so an interrupted study
+resumes; the cases of the first volume fractions of a plan run first. Run lengths come
+from the stress-fluctuation estimate of the relative error of a Lees-Edwards viscosity,
+eps^2 = 2 kT / (eta V T gdot^2), with eta guessed from Bicerano's law, for the target
+error of each case. Then analyze.py runs on the cases that have finished."""
+
+from __future__ import annotations
+
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
+sys.path.insert(0, str(REPO / "python"))
+sys.path.insert(0, str(HERE))
+
+from analyze import main as analyze  # noqa: E402
+from dpdrot.params import ETA_S, KT, R_COLLOID, value  # noqa: E402
+from dpdrot.rheology import bicerano  # noqa: E402
+from dpdrot.runner import run_resumable  # noqa: E402
+
+DT = value("dt_production")
+D0 = KT / (6 * 3.141592653589793 * ETA_S * R_COLLOID)
+# Pe per volume fraction: the lowest Pe at which a case reaches its error in affordable time
+# (Figure 4's full mode)
+PE = {0.0: 5, 0.05: 5, 0.1: 2, 0.2: 2, 0.3: 1, 0.4: 1, 0.5: 0.5, 0.6: 0.5}
+
+
+def run_length(phi, Pe, L, eps, t_min=100.0, t_max=2000.0):
+    """Time units for a relative error eps of the viscosity (the stress-fluctuation
+    estimate), between t_min and t_max."""
+    gdot = Pe * D0 / R_COLLOID**2
+    eta = ETA_S * float(bicerano(phi))
+    t = 2 * KT / (eta * L**3 * eps**2 * gdot**2)
+    return float(min(max(t, t_min), t_max))
+
+
+def case(series, phi, Pe=None, L=10, eps=0.03):
+    Pe = PE[phi] if Pe is None else Pe
+    gdot = Pe * D0 / R_COLLOID**2
+    return dict(series=series, phi=phi, Pe=Pe, dt=DT, L=L,
+                time=round(run_length(phi, Pe, L, eps)),
+                equil=round(max(50.0, 2.0 / gdot)))    # at least a strain of 2
+
+
+def plan(name):
+    if name == "readings":
+        cases = [case("rot", 0.0, eps=0.01), case("std", 0.0, eps=0.01)]
+        for phi in (0.05, 0.2, 0.4, 0.1, 0.3, 0.5):
+            for series in ("rot", "std", "frozen", "colloid-std"):
+                cases.append(case(series, phi, eps=0.015 if phi <= 0.05 else 0.03))
+        return cases
+    if name == "zero-shear":
+        cases = [case("rot", 0.0, Pe=1, eps=0.01)]
+        for phi in (0.4, 0.5, 0.6):
+            cases += [case("rot", phi, Pe=Pe, eps=0.05) for Pe in (2, 1, 0.5, 0.25)]
+        return cases
+    raise SystemExit(f"study.py: unknown plan {name}: use readings or zero-shear")
+
+
+def tag(c):
+    return f"{c['series']}_phi{c['phi']:g}_Pe{c['Pe']:g}_dt{c['dt']:g}_L{c['L']:g}"
+
+
+def run_case(out, c):
+    path = out / tag(c)
+    run_resumable(HERE / "in.fig04", path, mode="full", **c)
+    return path
+
+
+def main(plan_name="readings", workers="2", out_dir=None):
+    out = Path(out_dir or REPO / f"build/examples/fig04-{plan_name}")
+    out.mkdir(parents=True, exist_ok=True)
+    cases = plan(plan_name)
+    for c in cases:
+        print(f"  {tag(c)}: {c['time']} time units after {c['equil']}")
+    done = []
+    with ThreadPoolExecutor(int(workers)) as pool:
+        jobs = [pool.submit(run_case, out, c) for c in cases]
+        for job in jobs:
+            try:
+                done.append(job.result())
+            except Exception as err:     # a failed case is reported, the others go on
+                print(f"study: a case failed: {err}")
+    # the cases' lines, with each stress file's folder, for analyze.py
+    lines = []
+    for path in done:
+        for line in (path / "cases.txt").read_text().splitlines():
+            words = line.split()
+            lines.append(" ".join(words[:-1] + [f"{path.name}/{words[-1]}"]))
+    (out / "cases.txt").write_text("\n".join(lines) + "\n")
+    analyze(out, "full")
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:])
