@@ -20,6 +20,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "neighbor.h"
 #include "pair.h"
@@ -53,7 +54,8 @@ inline void copy3(double *dst, const double *src)
 
 FixMVVRot::FixMVVRot(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), lambda(0.5), inertia(DEFAULT_INERTIA), dtv(0.0), dtf(0.0), dtl(0.0),
-    rotate(true), use_stored(false), first_step(true), stored_step(-1), fstore(nullptr)
+    rotate(true), nospin_group(-1), nospin_bit(0), use_stored(false), first_step(true),
+    stored_step(-1), fstore(nullptr)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix mvv/rot requires atom_style sphere (per-atom radius, rmass, omega, "
@@ -72,6 +74,12 @@ FixMVVRot::FixMVVRot(LAMMPS *lmp, int narg, char **arg) :
       inertia = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (inertia <= 0.0)
         error->all(FLERR, "Fix mvv/rot inertia factor {} must be > 0", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "nospin") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix mvv/rot nospin", error);
+      if (group->find(arg[iarg + 1]) < 0)
+        error->all(FLERR, "Fix mvv/rot nospin group {} does not exist", arg[iarg + 1]);
+      nospin_id = arg[iarg + 1];
       iarg += 2;
     } else {
       error->all(FLERR, "Unknown fix mvv/rot keyword: {}", arg[iarg]);
@@ -110,7 +118,13 @@ int FixMVVRot::setmask()
 
 void FixMVVRot::init()
 {
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix mvv/rot does not support run_style respa: use run_style verlet");
   reset_dt();
+
+  // the group whose spins stay constant (looked up again: groups may change between runs)
+  nospin_group = nospin_group_index();
+  nospin_bit = nospin_group < 0 ? 0 : group->bitmask[nospin_group];
 
   // skip the spin update when no pair can exert a torque (dpd/rot with gammaS = 0
   // everywhere): a scene pays only for what it uses
@@ -124,10 +138,11 @@ void FixMVVRot::init()
     const double *radius = atom->radius;
     const int *mask = atom->mask;
     for (int i = 0; i < atom->nlocal; i++)
-      if ((mask[i] & groupbit) && radius[i] <= 0.0)
+      if ((mask[i] & groupbit) && !(mask[i] & nospin_bit) && radius[i] <= 0.0)
         error->one(FLERR,
                    "Fix mvv/rot needs a positive radius for atom {} to integrate its spin "
-                   "(set its diameter, or use gammaS = 0 so that no torque acts)",
+                   "(set its diameter, use gammaS = 0 so that no torque acts, or freeze its "
+                   "spin with nospin)",
                    atom->tag[i]);
   }
   const double *rmass = atom->rmass;
@@ -147,6 +162,14 @@ void FixMVVRot::reset_dt()
   runaway_vsq = neighbor->skin > 0.0 ? std::pow(neighbor->skin / update->dt, 2) : HUGE_VAL;
 }
 
+int FixMVVRot::nospin_group_index() const
+{
+  if (nospin_id.empty()) return -1;
+  const int g = group->find(nospin_id);
+  if (g < 0) error->all(FLERR, "Fix mvv/rot nospin group {} does not exist", nospin_id);
+  return g;
+}
+
 /* ----------------------------------------------------------------------
    a run that starts where the stored forces were computed continues from them
    (exactly as if it had never stopped); otherwise from the forces setup computed
@@ -160,18 +183,19 @@ void FixMVVRot::setup(int /*vflag*/)
 
 /* ---------------------------------------------------------------------- */
 
-void FixMVVRot::initial_integrate(int /*vflag*/)
+FixMVVRot::LocalArrays FixMVVRot::local_arrays() const
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+  return {atom->x,      atom->v,     atom->f,    atom->omega, atom->torque,
+          atom->radius, atom->rmass, atom->mask, nlocal};
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMVVRot::initial_integrate(int /*vflag*/)
+{
+  const auto [x, v, f, omega, torque, radius, rmass, mask, nlocal] = local_arrays();
 
   // first step of a run: either continue from the stored forces, or store the ones
   // setup computed; afterwards final_integrate keeps fstore equal to f and torque
@@ -201,8 +225,10 @@ void FixMVVRot::initial_integrate(int /*vflag*/)
       v[i][d] += dtlm * f[i][d];
     }
     // fstore holds F and T of this step: the correction (1/2 - lambda) dt F/m is
-    // applied in final_integrate, on whatever velocity the atom carries by then
-    if (rotate) kick(omega[i], dtlrotate / (radius[i] * radius[i] * rmass[i]), torque[i]);
+    // applied in final_integrate, on whatever velocity the atom carries by then. A
+    // frozen spin (nospin) feels its torque but keeps its value.
+    if (rotate && !(mask[i] & nospin_bit))
+      kick(omega[i], dtlrotate / (radius[i] * radius[i] * rmass[i]), torque[i]);
   }
 }
 
@@ -210,15 +236,8 @@ void FixMVVRot::initial_integrate(int /*vflag*/)
 
 void FixMVVRot::final_integrate()
 {
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  int nlocal = atom->nlocal;
-  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+  [[maybe_unused]] const auto [x, v, f, omega, torque, radius, rmass, mask, nlocal] =
+      local_arrays();
 
   // (1/2 - lambda) dt: the part of the old force the predictor did not apply
   const bool correct = lambda != 0.5;
@@ -232,9 +251,11 @@ void FixMVVRot::final_integrate()
     kick(v[i], dtf / rmass[i], f[i]);
     copy3(fstore[i], f[i]);
     if (rotate) {
-      const double rr = radius[i] * radius[i] * rmass[i];
-      if (correct) kick(omega[i], dtcrotate / rr, fstore[i] + 3);
-      kick(omega[i], dtfrotate / rr, torque[i]);
+      if (!(mask[i] & nospin_bit)) {
+        const double rr = radius[i] * radius[i] * rmass[i];
+        if (correct) kick(omega[i], dtcrotate / rr, fstore[i] + 3);
+        kick(omega[i], dtfrotate / rr, torque[i]);
+      }
       copy3(fstore[i] + 3, torque[i]);
     }
     check_state(i);

@@ -14,6 +14,8 @@ FixStyle(mvv/rot,FixMVVRot);
 
 #include "fix.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class FixMVVRot : public Fix {
@@ -42,6 +44,9 @@ class FixMVVRot : public Fix {
   // the moment of inertia factor k, I = k m R^2 (read by fix shardlow/rot)
   static constexpr double DEFAULT_INERTIA = 0.4;    // solid sphere
   double inertia_factor() const { return inertia; }
+  // the group whose spins this fix keeps constant (nospin keyword), -1 if none (read by
+  // fix shardlow/rot, whose init comes first)
+  int nospin_group_index() const;
 
  protected:
   double lambda;       // prediction weight of the new velocity
@@ -49,6 +54,9 @@ class FixMVVRot : public Fix {
   double dtv, dtf, dtl;
   double runaway_vsq;    // (skin / dt)^2: a faster atom outruns the neighbor list
   bool rotate;         // integrate spins (off when no pair can exert a torque)
+  std::string nospin_id;  // nospin keyword: spins of this group stay constant ("" none)
+  int nospin_group;    // its index and bitmask, resolved in init (-1, 0 if none)
+  int nospin_bit;
   bool use_stored;     // first step after a setup continues from the stored forces
   bool first_step;     // the next initial_integrate is the first of a run
   bigint stored_step;  // timestep at which the stored forces were computed
@@ -60,6 +68,15 @@ class FixMVVRot : public Fix {
   double **fstore;
 
   void check_state(int i) const;
+
+  // the per-atom arrays both halves of the step use, and the number of local atoms
+  struct LocalArrays {
+    double **x, **v, **f, **omega, **torque;
+    const double *radius, *rmass;
+    const int *mask;
+    int nlocal;
+  };
+  LocalArrays local_arrays() const;
 };
 
 }    // namespace LAMMPS_NS

@@ -37,6 +37,7 @@
 #include "error.h"
 #include "fix_nve_sphere.h"
 #include "force.h"
+#include "group.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -73,10 +74,20 @@ double spin_inertia_factor(const Fix *fix)
   if (auto nve = dynamic_cast<const FixNVESphere *>(fix)) return NVESphereInertia::of(nve);
   return 0.0;
 }
+/* the group whose spins an integrator fix keeps constant: -1 for none (fix nve/sphere
+   integrates every spin of its group), -2 for integrators this fix does not know */
+constexpr int NOSPIN_UNKNOWN = -2;
+int spin_frozen_group(const Fix *fix)
+{
+  if (auto mvv = dynamic_cast<const FixMVVRot *>(fix)) return mvv->nospin_group_index();
+  if (dynamic_cast<const FixNVESphere *>(fix)) return -1;
+  return NOSPIN_UNKNOWN;
+}
 }    // namespace
 
 FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), inertia(FixMVVRot::DEFAULT_INERTIA), inertia_keyword(0.0), pair_view(),
+    Fix(lmp, narg, arg), inertia(FixMVVRot::DEFAULT_INERTIA), inertia_keyword(0.0),
+    nospin_keyword(-1), pair_view(),
     list(nullptr), built_at(-1), ghost_pairs(false), canonical_by_array(true), ncell{1, 1, 1},
     ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
 {
@@ -87,6 +98,12 @@ FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
       inertia_keyword = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(inertia_keyword > 0.0))
         error->all(FLERR, "Fix shardlow/rot inertia factor must be > 0, got {}", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "nospin") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix shardlow/rot nospin", error);
+      if (group->find(arg[iarg + 1]) < 0)
+        error->all(FLERR, "Fix shardlow/rot nospin group {} does not exist", arg[iarg + 1]);
+      nospin_id = arg[iarg + 1];
       iarg += 2;
     } else {
       error->all(FLERR, "Unknown fix shardlow/rot keyword: {}", arg[iarg]);
@@ -125,7 +142,10 @@ void FixShardlowRot::init()
       error->all(FLERR, "Fix shardlow/rot must be defined before the integrator fix {} ({})",
                  ifix->id, ifix->style);
   }
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix shardlow/rot does not support run_style respa: use run_style verlet");
   resolve_inertia();
+  resolve_frozen_spins();
 
   noise = DPDRot::PairNoise(static_cast<uint32_t>(pair_view.seed), DPDRot::STREAM_PAIR_UPDATE);
   ghost_pairs = comm->nprocs > 1;
@@ -172,6 +192,53 @@ void FixShardlowRot::resolve_inertia()
                "Fix shardlow/rot: fixes {} and {} integrate spins with different inertia "
                "factors {} and {}, and this fix has one", source->id, ifix->id, inertia, k);
   }
+}
+
+/* the spins that stay constant (an infinite moment of inertia in the pair update): those
+   the integrator fix of each atom keeps constant (fix mvv/rot's nospin group); a nospin
+   keyword here may only repeat that, and decides under integrators this fix does not
+   know */
+void FixShardlowRot::resolve_frozen_spins()
+{
+  nospin_keyword = -1;
+  if (!nospin_id.empty()) {
+    nospin_keyword = group->find(nospin_id);
+    if (nospin_keyword < 0)
+      error->all(FLERR, "Fix shardlow/rot nospin group {} does not exist", nospin_id);
+  }
+  spin_owners.clear();
+  for (auto &ifix : modify->get_fix_list()) {
+    if (!ifix->time_integrate) continue;
+    const int g = spin_frozen_group(ifix);
+    if (g == NOSPIN_UNKNOWN) continue;
+    spin_owners.push_back({ifix->groupbit, g < 0 ? 0 : group->bitmask[g]});
+    // every atom of both groups must have the same verdict
+    if (nospin_id.empty()) continue;
+    const int keyword_bit = group->bitmask[nospin_keyword];
+    const int fix_bit = spin_owners.back().second;
+    const int *const mask = atom->mask;
+    tagint first = MAXTAGINT, first_all;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & groupbit) && (mask[i] & ifix->groupbit) &&
+          !(mask[i] & fix_bit) != !(mask[i] & keyword_bit))
+        first = std::min(first, atom->tag[i]);
+    MPI_Allreduce(&first, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+    if (first_all != MAXTAGINT)
+      error->all(FLERR,
+                 "Fix shardlow/rot nospin group {} does not match the nospin group {} of fix {} "
+                 "({}) at atom {}: give both the same group, or drop the keyword to use the "
+                 "integrator's",
+                 nospin_id, g < 0 ? "(none)" : group->names[g], ifix->id, ifix->style, first_all);
+  }
+}
+
+/* whether the spin of atom i (owned or ghost) stays constant */
+bool FixShardlowRot::spin_frozen(int i) const
+{
+  const int m = atom->mask[i];
+  for (const auto &owner : spin_owners)
+    if (m & owner.first) return m & owner.second;
+  return nospin_keyword >= 0 && (m & group->bitmask[nospin_keyword]);
 }
 
 void FixShardlowRot::init_list(int, NeighList *ptr)
@@ -264,10 +331,13 @@ void FixShardlowRot::index_atoms()
   const double ftm2v = force->ftm2v;
   inv_mass.resize(nall);
   inv_inertia.resize(nall);
+  // a frozen spin has an infinite moment (0); a free one of zero radius none (-1: an
+  // error where a shear pair needs it)
   for (int i = 0; i < nall; i++) {
     inv_mass[i] = ftm2v / atom->rmass[i];
     const double R = atom->radius[i];
-    inv_inertia[i] = R > 0.0 ? ftm2v / (inertia * atom->rmass[i] * R * R) : 0.0;
+    inv_inertia[i] = spin_frozen(i) ? 0.0 : R > 0.0 ? ftm2v / (inertia * atom->rmass[i] * R * R)
+                                                    : -1.0;
   }
 }
 
@@ -367,7 +437,7 @@ void FixShardlowRot::collect_pairs(std::vector<size_t> &order)
       sp.cj = canonical(tag[sp.j]);
       sp.tag_i = tag[sp.i];
       sp.tag_j = tag[sp.j];
-      if (kind.shear && !(inv_inertia[sp.ci] > 0.0 && inv_inertia[sp.cj] > 0.0))
+      if (kind.shear && !(inv_inertia[sp.ci] >= 0.0 && inv_inertia[sp.cj] >= 0.0))
         error->one(FLERR, "Fix shardlow/rot: atoms {} and {} have shear friction but zero radius",
                    sp.tag_i, sp.tag_j);
       sp.kind = kind;

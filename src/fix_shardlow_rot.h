@@ -19,7 +19,9 @@ FixStyle(shardlow/rot,FixShardlowRot);
 #include "dpd_rot_shardlow.h"
 
 #include <cstdint>
+#include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -68,6 +70,11 @@ class FixShardlowRot : public Fix {
 
   double inertia;                 // I = inertia m R^2, the integrator's factor (init)
   double inertia_keyword;         // the inertia keyword's factor, 0 if not given
+  std::string nospin_id;          // the nospin keyword's group, "" if not given
+  int nospin_keyword;             // its index (init), -1 if not given
+  // (group bit, nospin bit) of each integrator fix this fix knows (init): an atom of the
+  // first group has a frozen spin if it is in the second
+  std::vector<std::pair<int, int>> spin_owners;
   PairDPDRot::View pair_view;     // coefficients, kT, seed of the pair style (init)
   class NeighList *list;
   bigint built_at;                // neighbor build the sweep list belongs to
@@ -86,7 +93,8 @@ class FixShardlowRot : public Fix {
   std::vector<ActivePair> active;
   std::vector<int> active_begin;
   std::vector<double> dv, dw;     // increments of ghost canonical copies (reverse comm)
-  std::vector<double> inv_mass, inv_inertia;  // per atom, at the last build
+  std::vector<double> inv_mass, inv_inertia;  // per atom, at the last build (inv_inertia 0
+                                              // for a frozen spin, -1 for zero radius)
   bool ghost_pairs;               // several ranks: pairs between ghosts, comm per colour
   // canonical copy of each tag at the last build: an array by tag where tags are dense
   // enough (as LAMMPS's own atom map), else a hash
@@ -99,6 +107,8 @@ class FixShardlowRot : public Fix {
 
   void check_setup();
   void resolve_inertia();
+  void resolve_frozen_spins();
+  bool spin_frozen(int i) const;
   double required_ghost_cutoff() const;
   int cell_count(double width) const;
   // build_sweep() in steps: the atoms' canonical copies and inverse masses, the candidate
