@@ -13,7 +13,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
 
 from dpdrot import Build, parse_thermo, run_deck  # noqa: E402
-from dpdrot.decks import PROVISIONAL, mixture  # noqa: E402
+from dpdrot.decks import MIXTURE_PAIRS, PROVISIONAL, mixture  # noqa: E402
 from dpdrot.params import INERTIA_FACTOR  # noqa: E402
 
 
@@ -29,6 +29,19 @@ def mixture_data(build, tmp_path_factory):
     path = tmp_path_factory.mktemp("mixture")
     run_deck(mixture() + "write_data mixture.data nocoeff\n", path)
     return path / "mixture.data"
+
+
+def mixture_deck(plugin, data):
+    """The start of a deck that continues the mixture of mixture_data: the provisional
+    set's pairs, neighbor lists rebuilt as needed; the deck adds its integrator."""
+    return f"""plugin load {plugin}
+units lj
+atom_style sphere
+comm_modify vel yes
+read_data {data}
+{MIXTURE_PAIRS}neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+"""
 
 
 def run_example(name, tmp_path, mode="quick", nprocs="2", timeout=3600):

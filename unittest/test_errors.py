@@ -128,6 +128,12 @@ CASES = [
     ("mvv_lambda_negative", ROT_OK + "fix 1 all mvv/rot lambda -0.65\n",
      "lambda -0.65 must be in (0, 1]"),
     ("mvv_group_missing", ROT_OK + "fix 1 colloids mvv/rot\n", "Could not find fix group ID"),
+    ("mvv_nospin_missing", ROT_OK + "fix 1 all mvv/rot nospin\n",
+     "Illegal fix mvv/rot nospin command: missing argument"),
+    ("mvv_nospin_unknown_group", ROT_OK + "fix 1 all mvv/rot nospin colloids\n",
+     "Fix mvv/rot nospin group colloids does not exist"),
+    ("mvv_respa", ROT_OK + "run_style respa 2 2\nfix 1 all mvv/rot\n",
+     "Fix mvv/rot does not support run_style respa"),
     # a runaway atom (0.5 per step against a skin of 0.3) stops the run, finite or not
     ("mvv_runaway_atom", ROT_OK + "fix 1 all mvv/rot\ngroup one id 1\nvelocity one set 500 0 0\n"
      "timestep 0.001\nrun 5\n", "per step, more than the neighbor skin 0.3"),
@@ -153,6 +159,22 @@ CASES = [
     ("shardlow_integrators_disagree", ROT_OK + "group a type 1\ngroup b type 2\n"
      "fix s all shardlow/rot\nfix 1 a mvv/rot inertia 0.5\nfix 2 b nve/sphere\n",
      "fixes 1 and 2 integrate spins with different inertia factors 0.5 and 0.4"),
+    ("shardlow_nospin_missing", ROT_OK + "fix s all shardlow/rot nospin\n",
+     "Illegal fix shardlow/rot nospin command: missing argument"),
+    ("shardlow_nospin_unknown_group", ROT_OK + "fix s all shardlow/rot nospin colloids\n",
+     "Fix shardlow/rot nospin group colloids does not exist"),
+    # one set of frozen spins: the integrators'; the keyword may only repeat it
+    ("shardlow_nospin_mismatch_mvv", ROT_OK + "group col type 2\nfix s all shardlow/rot nospin col\n"
+     "fix 1 all mvv/rot\n", "Fix shardlow/rot nospin group col does not match the nospin group "
+     "(none) of fix 1 (mvv/rot) at atom 101"),
+    ("shardlow_nospin_other_group", ROT_OK + "group col type 2\ngroup sol type 1\n"
+     "fix s all shardlow/rot nospin sol\nfix 1 all mvv/rot nospin col\n",
+     "nospin group sol does not match the nospin group col of fix 1 (mvv/rot) at atom 1"),
+    ("shardlow_nospin_nve_sphere", ROT_OK + "group col type 2\nfix s all shardlow/rot nospin col\n"
+     "fix 1 all nve/sphere\n", "nospin group col does not match the nospin group (none) of fix "
+     "1 (nve/sphere)"),
+    ("shardlow_respa", ROT_OK + "run_style respa 2 2\nfix s all shardlow/rot\n"
+     "fix 1 all nve/sphere\n", "Fix shardlow/rot does not support run_style respa"),
     ("shardlow_multi_neighbor_on_ranks", ROT_OK + "neighbor 0.3 multi\nfix s all shardlow/rot\n"
      "fix 1 all nve/sphere\n", "needs neighbor style bin", 2),
     ("shardlow_box_too_small", box(L=2.5) + ROT + ROT_COEFF + "fix s all shardlow/rot\n"

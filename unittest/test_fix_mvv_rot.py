@@ -8,21 +8,14 @@ import numpy as np
 import pytest
 
 from dpdrot import block_average, parse_thermo, read_ave_chunk, read_last_dump, run_deck
-from dpdrot.decks import MIXTURE_PAIRS, dump_positions, solvent_box, suspension
+from dpdrot.decks import dump_positions, solvent_box, suspension
 from dpdrot.params import INERTIA_FACTOR, solvent_pair
 
-from conftest import check_angular_momentum
+from conftest import check_angular_momentum, mixture_deck
 
 
 def from_data(plugin, data, integrator):
-    return f"""plugin load {plugin}
-units lj
-atom_style sphere
-comm_modify vel yes
-read_data {data}
-{MIXTURE_PAIRS}neighbor 0.3 bin
-neigh_modify every 1 delay 0 check yes
-fix 1 all {integrator}
+    return mixture_deck(plugin, data) + f"""fix 1 all {integrator}
 timestep 0.0002
 thermo 50
 """

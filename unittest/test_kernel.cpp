@@ -457,6 +457,18 @@ bool exact_pair_impulse(const Kind &kind, const PairCoeffs &c, double kT, double
   return c.gammaC > 0.0 || (kind.shear && c.gammaS > 0.0);
 }
 
+// friction-only coefficients of one type pair (no conservative force), kT = 1
+PairCoeffs friction_coeffs(double gammaC, double gammaS, double s, double rc)
+{
+  PairCoeffs c;
+  c.gammaC = gammaC;
+  c.gammaS = gammaS;
+  c.s = s;
+  c.rc = rc;
+  c.finalize(1.0);
+  return c;
+}
+
 PairState pair_state(const Vector3d &del, const TwoSpheres &b, const double xi_par,
                      const Vector3d &xi)
 {
@@ -481,12 +493,7 @@ PairState pair_state(const Vector3d &del, const TwoSpheres &b, const double xi_p
 TEST(ExactPairUpdate, ModeVariancesMomentumAndAngularMomentum)
 {
   // a solvent (R 0.27, m 1) and a colloid (R 0.98, m 11.8) with the paper's frictions
-  PairCoeffs c;
-  c.gammaC = 500.0;
-  c.gammaS = 1800.0;
-  c.s = 0.25;
-  c.rc = 1.33;
-  c.finalize(1.0);
+  const PairCoeffs c = friction_coeffs(500.0, 1800.0, 0.25, 1.33);
   const double kT = 1.0, ri = 0.27, rj = 0.98;
   const Vector3d del(0.7, -0.5, 0.6);
   const Vector3d e = del.normalized();
@@ -544,12 +551,7 @@ TEST(ExactPairUpdate, ModeVariancesMomentumAndAngularMomentum)
 
 TEST(ExactPairUpdate, StationaryAndSmallStepLimit)
 {
-  PairCoeffs c;
-  c.gammaC = 4.5;
-  c.gammaS = 4.5;
-  c.s = 0.25;
-  c.rc = 1.0;
-  c.finalize(1.0);
+  const PairCoeffs c = friction_coeffs(4.5, 4.5, 0.25, 1.0);
   const double R = 0.27, m = 1.0, I = 0.4 * m * R * R;
   const Vector3d del(0.3, 0.4, -0.2);
   const Vector3d e = del.normalized();
@@ -601,4 +603,71 @@ TEST(ExactPairUpdate, StationaryAndSmallStepLimit)
     ASSERT_GT(scale, 0.0);
     for (int d = 0; d < 3; d++) EXPECT_NEAR(J[d], ref.f[d] * dt, 1e-5 * scale) << noise_only;
   }
+}
+
+TEST(ExactPairUpdate, FrozenSpinIsTheInfiniteInertiaLimit)
+{
+  // a solvent (i) beside a colloid whose spin is frozen (j, inv_Ij = 0, fix nospin): the
+  // tangential modes keep only i's rotational mobility, the impulse is the limit of an
+  // ever heavier spin, momentum is conserved, and orbital + free spin changes by exactly
+  // the angular impulse the frozen spin absorbs (-lam_ji r_ij x J)
+  const PairCoeffs c = friction_coeffs(500.0, 1800.0, 0.25, 1.33);
+  const double kT = 1.0, ri = 0.27, rj = 0.98, mi = 1.0, mj = 11.8;
+  const Vector3d del(0.7, -0.5, 0.6);
+  const Vector3d e = del.normalized();
+  const double Ii = 0.4 * mi * ri * ri, lam_ij = ri / (ri + rj), lam_ji = 1.0 - lam_ij;
+  const PairInertia frozen{1.0 / mi, 1.0 / mj, 1.0 / Ii, 0.0};
+  const double mu_par = 1.0 / mi + 1.0 / mj;
+  const double mu_perp = mu_par + del.squaredNorm() * lam_ij * lam_ij / Ii;
+  const double f2 = std::sqrt(1.0 - del.norm() / c.rc);
+  const Kind kind{CONS_NONE, ENV_QUARTER, true};
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> gauss;
+
+  // the limit: a spin 1e12 times heavier gives the same impulse to 1e-10
+  TwoSpheres moving{mi, mj, Ii, HUGE_VAL, lam_ij, {0.2, -0.4, 0.1}, {-0.3, 0.1, 0.5},
+                    {1.0, -2.0, 0.5}, {0.3, 0.7, -1.1}};
+  const PairState p0 = pair_state(del, moving, 0.4, Vector3d(-0.3, 1.2, 0.4));
+  PairInertia heavy = frozen;
+  heavy.inv_Ij = 1e-12 / (0.4 * mj * rj * rj);
+  double Jf[3], Jh[3];
+  ASSERT_TRUE(exact_pair_impulse(kind, c, kT, 0.005, p0, frozen, Jf));
+  ASSERT_TRUE(exact_pair_impulse(kind, c, kT, 0.005, p0, heavy, Jh));
+  const Vector3d jf(Jf[0], Jf[1], Jf[2]), jh(Jh[0], Jh[1], Jh[2]);
+  EXPECT_LT((jf - jh).norm(), 1e-10 * jf.norm());
+
+  const double dt = 2e-3;
+  const double kpar = c.gammaC * f2 * mu_par, kperp = c.gammaS * f2 * mu_perp;
+  const double var_par = kT * mu_par * (1 - std::exp(-2 * kpar * dt));
+  const double var_perp = kT * mu_perp * (1 - std::exp(-2 * kperp * dt));
+  const int n = 40000;
+  double s_par = 0.0, s_perp = 0.0, worst_p = 0.0, worst_l = 0.0;
+  for (int k = 0; k < n; k++) {
+    TwoSpheres b{mi, mj, Ii, HUGE_VAL, lam_ij, {0.3, -0.1, 0.2}, {0.3, -0.1, 0.2},
+                 Vector3d::Zero(), Vector3d::Zero()};
+    const PairState p =
+        pair_state(del, b, gauss(rng), Vector3d(gauss(rng), gauss(rng), gauss(rng)));
+    double J[3];
+    exact_pair_impulse(kind, c, kT, dt, p, frozen, J);
+    const Vector3d jv(J[0], J[1], J[2]);
+    const Vector3d xi_pos(1.0, 2.0, 3.0), xj_pos = xi_pos - del;
+    auto free_momenta = [&](Vector3d &P, Vector3d &L) {
+      P = b.mi * b.vi + b.mj * b.vj;
+      L = xi_pos.cross(b.mi * b.vi) + xj_pos.cross(b.mj * b.vj) + b.Ii * b.wi;
+    };
+    Vector3d P0, L0, P1, L1;
+    free_momenta(P0, L0);
+    b.apply(del, jv);    // 1 / Ij = 0: the frozen spin keeps its value
+    free_momenta(P1, L1);
+    worst_p = std::max(worst_p, (P1 - P0).norm());
+    worst_l = std::max(worst_l, (L1 - L0 - lam_ji * del.cross(jv)).norm());
+    const Vector3d u = b.u(del);
+    s_par += u.dot(e) * u.dot(e);
+    s_perp += (u - u.dot(e) * e).squaredNorm() / 2.0;
+  }
+  const double tol = 5.0 * std::sqrt(2.0 / n);
+  EXPECT_NEAR(s_par / n / var_par, 1.0, tol);
+  EXPECT_NEAR(s_perp / n / var_perp, 1.0, tol / std::sqrt(2.0));
+  EXPECT_LT(worst_p, 1e-12);
+  EXPECT_LT(worst_l, 1e-12);
 }
