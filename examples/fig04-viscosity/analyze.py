@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Figure 4: zero-shear relative viscosity against phi/phi_m (phi_m = 0.65) for the
 rotational (calibrated) and the standard (gammaS = 0) series, against Batchelor, Eilers,
-Krieger-Dougherty and Bicerano. eta = -<P_xy>/gdot from the Lees-Edwards runs, block
-standard errors; eta_r = eta / eta(solvent, same integrator and step). Writes fig04.png and
+Krieger-Dougherty and Bicerano. eta = -<p_yx>/gdot (the x-momentum flux across planes of
+constant y, compute pressure/rot) from the Lees-Edwards runs, block standard errors; eta_r = eta / eta(solvent, same integrator and step). Writes fig04.png and
 fig04.csv and prints each point's deviation from Bicerano."""
 
 import sys
@@ -13,6 +13,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from dpdrot import block_average, ratio_error, read_ave_time  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
+from dpdrot.params import R_COLLOID, R_HYDRO, R_HYDRO_SE  # noqa: E402
 from dpdrot.rheology import EMPIRICAL, PHI_M, bicerano, lees_edwards_viscosity  # noqa: E402
 
 LABELS = {"rot": "DPD-ROT (rotation, calibrated set)", "std": "standard DPD (gammaS = 0)",
@@ -32,12 +33,18 @@ def read_cases(run):
         series, phi, phi_actual, Pe, gdot, dt, L, nc, name = line.split()
         names, data = read_ave_time(run / name)
         col = {n: k for k, n in enumerate(names)}
-        eta, eta_se = lees_edwards_viscosity(data[:, col["c_p[4]"]], float(gdot))
+        # p_yx, the momentum flux (records made before compute pressure/rot have p_xy only,
+        # equal to it on average with free spins)
+        flux = "c_p[7]" if "c_p[7]" in col else "c_p[4]"
+        eta, eta_se = lees_edwards_viscosity(data[:, col[flux]], float(gdot))
+        # p_xy - p_yx: the mean torque density (zero within error unless spins are held)
+        asym = (block_average(data[:, col["c_p[4]"]] - data[:, col["c_p[7]"]], 10)
+                if "c_p[7]" in col else None)
         t_sol = block_average(data[:, col["c_tsol"]], 10)
         t_col = block_average(data[:, col["c_tcol"]], 10) if int(nc) else None
         cases.append(dict(series=series, phi=float(phi_actual), Pe=float(Pe), gdot=float(gdot),
                           dt=float(dt), L=float(L), nc=int(nc), eta=eta, eta_se=eta_se,
-                          time=data.shape[0], t_sol=t_sol, t_col=t_col))
+                          time=data.shape[0], t_sol=t_sol, t_col=t_col, asym=asym))
     return cases
 
 
@@ -67,14 +74,21 @@ def main(run_dir=".", mode="quick"):
             raise SystemExit(f"fig04: no solvent case of series {c['series']}")
         c["eta_r"], c["eta_r_se"] = ratio_error(c["eta"], c["eta_se"], ref_sol["eta"],
                                                 ref_sol["eta_se"])
+        # the volume fraction of the measured hydrodynamic radius (the drag radius)
+        c["phi_h"] = c["phi"] * (R_HYDRO / R_COLLOID) ** 3
+        c["phi_h_se"] = 3 * c["phi_h"] * R_HYDRO_SE / R_HYDRO
         ref = float(bicerano(c["phi"]))
         c["bicerano"] = ref
         c["dev"] = c["eta_r"] / ref - 1
-        fig.say(f"{c['series']} phi = {c['phi']:.3f} (phi/phi_m {c['phi'] / PHI_M:.3f}) "
+        fig.say(f"{c['series']} phi = {c['phi']:.3f} (phi/phi_m {c['phi'] / PHI_M:.3f}; "
+              f"hydrodynamic {c['phi_h']:.3f} +- {c['phi_h_se']:.3f}) "
               f"Pe {c['Pe']:g} dt {c['dt']:g}: eta_r = {c['eta_r']:.3f} +- {c['eta_r_se']:.3f}; "
               f"Bicerano {ref:.3f} ({100 * c['dev']:+.1f} %, "
               f"{(c['eta_r'] - ref) / c['eta_r_se']:+.1f} SE); kT solvent {c['t_sol']}, "
-              f"colloid {c['t_col']}")
+              f"colloid {c['t_col']}" +
+              ("" if c["asym"] is None else
+               f"; (p_xy - p_yx)/gdot = {c['asym'].mean / c['gdot']:.3f} +- "
+               f"{c['asym'].sem / c['gdot']:.3f}"))
         rows.append(c)
 
     ax = fig.axes(figsize=(5.5, 4.2))
@@ -99,14 +113,15 @@ def main(run_dir=".", mode="quick"):
     ax.set_title(f"Relative viscosity (cf. paper Fig. 4), L = {sol['L']:g}, {mode}")
     ax.legend(fontsize=7)
     columns = ["series", "phi", "phi_over_phim", "Pe", "shear_rate", "dt", "L", "time_units",
-               "eta", "eta_se", "eta_r", "eta_r_se", "bicerano", "deviation", "main"]
+               "eta", "eta_se", "eta_r", "eta_r_se", "bicerano", "deviation", "main",
+               "phi_hydro", "phi_hydro_se"]
     table = [(c["series"], 0, 0, c["Pe"], c["gdot"], c["dt"], c["L"], c["time"], c["eta"],
-              c["eta_se"], 1, 0, 1, 0, 1) for c in solvent]
+              c["eta_se"], 1, 0, 1, 0, 1, 0, 0) for c in solvent]
     table += [(c["series"], c["phi"], c["phi"] / PHI_M, c["Pe"], c["gdot"], c["dt"], c["L"],
                c["time"], c["eta"], c["eta_se"], c["eta_r"], c["eta_r_se"], c["bicerano"],
-               c["dev"], int(c["main"])) for c in rows]
+               c["dev"], int(c["main"]), c["phi_h"], c["phi_h_se"]) for c in rows]
     fig.save(columns, table, fmt=["s", ".5f", ".5f", "g", ".6g", "g", "g", "d", ".5g", ".3g",
-                                  ".5g", ".3g", ".5g", ".4f", "d"])
+                                  ".5g", ".3g", ".5g", ".4f", "d", ".5f", ".5f"])
 
     # the plateau and step checks: the same (series, phi) at two Pe or two steps
     for c in rows:

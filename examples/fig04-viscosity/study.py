@@ -11,7 +11,7 @@ PLAN
   zero-shear : the rotational model at phi = 0.4, 0.5, 0.6, Pe = 0.25-2 (the plateau).
 Every case runs in its own folder of out_dir (default build/examples/fig04-PLAN) and is
 skipped when it has finished there with the same variables, so an interrupted study
-resumes; the cases of the first volume fractions of a plan run first. Run lengths come
+resumes; the cases run in the plan's order of priority. Run lengths come
 from the stress-fluctuation estimate of the relative error of a Lees-Edwards viscosity,
 eps^2 = 2 kT / (eta V T gdot^2), with eta guessed from Bicerano's law, for the target
 error of each case. Then analyze.py runs on the cases that have finished."""
@@ -28,7 +28,7 @@ sys.path.insert(0, str(REPO / "python"))
 sys.path.insert(0, str(HERE))
 
 from analyze import main as analyze  # noqa: E402
-from dpdrot.params import ETA_S, KT, R_COLLOID, value  # noqa: E402
+from dpdrot.params import ETA_S, ETA_S_STANDARD, KT, R_COLLOID, value  # noqa: E402
 from dpdrot.rheology import bicerano  # noqa: E402
 from dpdrot.runner import run_resumable  # noqa: E402
 
@@ -39,11 +39,11 @@ D0 = KT / (6 * 3.141592653589793 * ETA_S * R_COLLOID)
 PE = {0.0: 5, 0.05: 5, 0.1: 2, 0.2: 2, 0.3: 1, 0.4: 1, 0.5: 0.5, 0.6: 0.5}
 
 
-def run_length(phi, Pe, L, eps, t_min=100.0, t_max=2000.0):
+def run_length(phi, Pe, L, eps, eta_s=ETA_S, t_min=100.0, t_max=2000.0):
     """Time units for a relative error eps of the viscosity (the stress-fluctuation
     estimate), between t_min and t_max."""
     gdot = Pe * D0 / R_COLLOID**2
-    eta = ETA_S * float(bicerano(phi))
+    eta = eta_s * float(bicerano(phi))
     t = 2 * KT / (eta * L**3 * eps**2 * gdot**2)
     return float(min(max(t, t_min), t_max))
 
@@ -52,16 +52,23 @@ def case(series, phi, Pe=None, L=10, eps=0.03):
     Pe = PE[phi] if Pe is None else Pe
     gdot = Pe * D0 / R_COLLOID**2
     return dict(series=series, phi=phi, Pe=Pe, dt=DT, L=L,
-                time=round(run_length(phi, Pe, L, eps)),
+                time=round(run_length(phi, Pe, L, eps,
+                                      ETA_S_STANDARD if series == "std" else ETA_S)),
                 equil=round(max(50.0, 2.0 / gdot)))    # at least a strain of 2
 
 
 def plan(name):
     if name == "readings":
+        # first what decides the question: the dilute limit of every series, then the new
+        # readings at 0.2 and 0.4, then the rotational and standard series there (recorded
+        # before with LAMMPS's p_xy), then the other volume fractions
         cases = [case("rot", 0.0, eps=0.01), case("std", 0.0, eps=0.01)]
-        for phi in (0.05, 0.2, 0.4, 0.1, 0.3, 0.5):
-            for series in ("rot", "std", "frozen", "colloid-std"):
-                cases.append(case(series, phi, eps=0.015 if phi <= 0.05 else 0.03))
+        cases += [case(s, 0.05, eps=0.015) for s in ("rot", "std", "frozen", "colloid-std")]
+        order = [(phi, ("frozen", "colloid-std")) for phi in (0.2, 0.4)]
+        order += [(phi, ("rot", "std")) for phi in (0.2, 0.4)]
+        order += [(phi, ("rot", "std", "frozen", "colloid-std")) for phi in (0.1, 0.3, 0.5)]
+        for phi, series in order:
+            cases += [case(s, phi) for s in series]
         return cases
     if name == "zero-shear":
         cases = [case("rot", 0.0, Pe=1, eps=0.01)]

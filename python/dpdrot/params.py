@@ -125,6 +125,8 @@ INERTIA_FACTOR = 0.4                       # I = 0.4 m R^2 (solid sphere), both 
 # as potentials/suspension.lmp states them.
 ETA_S = value("eta_s")
 ETA_S_STANDARD = value("eta_s_standard")
+# the colloid's measured hydrodynamic (drag) radius at the production step and its error
+R_HYDRO, R_HYDRO_SE = value("R_hydro"), value("R_hydro_se")
 
 
 def colloid_volume(radius: float = R_COLLOID) -> float:
