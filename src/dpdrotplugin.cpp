@@ -8,6 +8,8 @@
 
 #include <cstring>
 
+#include "compute_pressure_rot.h"
+#include "compute_stress_rot_atom.h"
 #include "fix_mvv_rot.h"
 #include "fix_shardlow_rot.h"
 #include "pair_dpd_rot.h"
@@ -25,6 +27,10 @@ template <class Style> Fix *make_fix(LAMMPS *lmp, int narg, char **arg)
 {
   return new Style(lmp, narg, arg);
 }
+template <class Style> Compute *make_compute(LAMMPS *lmp, int narg, char **arg)
+{
+  return new Style(lmp, narg, arg);
+}
 
 void register_style(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *style,
                     const char *name, const char *info, void *creator)
@@ -35,8 +41,9 @@ void register_style(lammpsplugin_regfunc reg, void *lmp, void *handle, const cha
   plugin.name = name;
   plugin.info = info;
   plugin.author = "DPD-ROT developers";
-  // pair styles are made from (lmp), fixes from (lmp, narg, arg)
-  if (strcmp(style, "fix") == 0) plugin.creator.v2 = (lammpsplugin_factory2 *) creator;
+  // pair styles are made from (lmp), fixes and computes from (lmp, narg, arg)
+  if (strcmp(style, "fix") == 0 || strcmp(style, "compute") == 0)
+    plugin.creator.v2 = (lammpsplugin_factory2 *) creator;
   else plugin.creator.v1 = (lammpsplugin_factory1 *) creator;
   plugin.handle = handle;
   (*reg)(&plugin, lmp);
@@ -57,6 +64,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "fix", "shardlow/rot",
                  "exact pairwise friction and noise for dpd/rot, Shardlow splitting (DPD-ROT)",
                  (void *) &make_fix<FixShardlowRot>);
+  register_style(reg, lmp, handle, "compute", "pressure/rot",
+                 "full (asymmetric) pressure tensor of noncentral forces (DPD-ROT)",
+                 (void *) &make_compute<ComputePressureRot>);
+  register_style(reg, lmp, handle, "compute", "stress/rot/atom",
+                 "full (asymmetric) per-atom stress of noncentral forces (DPD-ROT)",
+                 (void *) &make_compute<ComputeStressRotAtom>);
 #ifdef DPDROT_HAVE_OPENMP
   register_style(reg, lmp, handle, "pair", "dpd/rot/omp",
                  "rotational DPD, OpenMP version (DPD-ROT)", (void *) &make_pair<PairDPDRotOMP>);

@@ -37,6 +37,7 @@
 #include "error.h"
 #include "fix_nve_sphere.h"
 #include "force.h"
+#include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -78,7 +79,8 @@ double spin_inertia_factor(const Fix *fix)
 FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), inertia(FixMVVRot::DEFAULT_INERTIA), inertia_keyword(0.0), pair_view(),
     list(nullptr), built_at(-1), ghost_pairs(false), canonical_by_array(true), ncell{1, 1, 1},
-    ncolour{1, 1, 1}, ncolours(0), cell_min(0.0)
+    ncolour{1, 1, 1}, ncolours(0), cell_min(0.0), pair(nullptr), asym_virial{0.0, 0.0, 0.0},
+    reverse_virial(false)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -95,8 +97,9 @@ FixShardlowRot::FixShardlowRot(LAMMPS *lmp, int narg, char **arg) :
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
     error->all(FLERR, "Fix shardlow/rot requires atom_style sphere (radius, rmass, omega)");
   comm_forward = 6;
-  comm_reverse = 6;
+  comm_reverse = 9;    // kicks: 6; per-atom virial: 6 + 3 antisymmetric
   virial_global_flag = 1;
+  virial_peratom_flag = 1;
   thermo_virial = 1;
 }
 
@@ -107,7 +110,7 @@ int FixShardlowRot::setmask()
 
 void FixShardlowRot::init()
 {
-  auto pair = dynamic_cast<PairDPDRot *>(force->pair);
+  pair = dynamic_cast<PairDPDRot *>(force->pair);
   if (!pair || !utils::strmatch(force->pair_style, "^dpd/rot"))
     error->all(FLERR, "Fix shardlow/rot requires pair_style dpd/rot (not inside hybrid)");
   // the pair style (initialised just before) keeps the conservative forces, this fix
@@ -183,6 +186,7 @@ void FixShardlowRot::init_list(int, NeighList *ptr)
 void FixShardlowRot::setup(int vflag)
 {
   v_init(vflag);
+  virial_setup();
   check_setup();
   built_at = -1;    // atoms, lists and coefficients may all have changed since the last run
 }
@@ -441,9 +445,38 @@ void FixShardlowRot::order_sweep(const std::vector<size_t> &order)
   for (int c = 0; c <= ncolours; c++) colour_begin[c] = count[static_cast<size_t>(c) * ncells];
 }
 
+/* zero what this step's virial tallies besides the global virial (v_init zeroes that):
+   the per-atom virial of every copy, since a canonical copy can be a ghost, and the
+   antisymmetric part where the pair style has a request */
+void FixShardlowRot::virial_setup()
+{
+  const int request = pair->asymmetric_request();
+  const int nall = atom->nlocal + atom->nghost;
+  asym = DPDRotAsym::Tally();
+  if (vflag_global && (request & DPDRotAsym::GLOBAL)) {
+    std::fill(asym_virial, asym_virial + DPDRotAsym::NASYM, 0.0);
+    asym.global = asym_virial;
+  }
+  if (!vflag_atom) return;
+  // Fix::v_setup sizes vatom for the owned atoms and zeroes those rows only
+  if (maxvatom < atom->nmax) {
+    maxvatom = atom->nmax;
+    memory->destroy(vatom);
+    memory->create(vatom, maxvatom, 6, "shardlow/rot:vatom");
+  }
+  if (nall) std::fill_n(vatom[0], 6 * nall, 0.0);
+  if (request & DPDRotAsym::PERATOM) {
+    const size_t rows = atom->nmax;
+    if (asym_vatom.size() < DPDRotAsym::NASYM * rows) asym_vatom.resize(DPDRotAsym::NASYM * rows);
+    std::fill_n(asym_vatom.begin(), DPDRotAsym::NASYM * nall, 0.0);
+    asym.atom = asym_vatom.data();
+  }
+}
+
 void FixShardlowRot::initial_integrate(int vflag)
 {
   v_init(vflag);
+  virial_setup();
   // a box that changed at the end of the last step (fix deform) left the ghosts at
   // their old images: refresh them before pairs are formed across the boundary
   if (domain->box_change) comm->forward_comm();
@@ -468,11 +501,17 @@ void FixShardlowRot::initial_integrate(int vflag)
       &FixShardlowRot::sweep_colour<true, true, false>,
       &FixShardlowRot::sweep_colour<true, true, true>};
   const Sweep sweep_fn =
-      sweeps[4 * ghost_pairs + 2 * (domain->deform_vremap != 0) + (vflag_global != 0)];
+      sweeps[4 * ghost_pairs + 2 * (domain->deform_vremap != 0) + (vflag_global || vflag_atom)];
   for (int colour = 0; colour < ncolours; colour++) {
     if (ghost_pairs) comm->forward_comm(this);
     (this->*sweep_fn)(colour, dt);
-    if (ghost_pairs) comm->reverse_comm(this);
+    if (ghost_pairs) comm->reverse_comm(this, 6);
+  }
+  // the per-atom virial of ghost canonical copies goes to their owners
+  if (ghost_pairs && vflag_atom) {
+    reverse_virial = true;
+    comm->reverse_comm(this, asym.atom ? 6 + DPDRotAsym::NASYM : 6);
+    reverse_virial = false;
   }
 }
 
@@ -582,16 +621,26 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
     }
     kick(ci, dvel_i, dspin_i);
     kick(cj, dvel_j, dspin_j);
-    if (VIRIAL) {
-      // the impulse over the step acts as the mean force J/dt along r_ij
-      virial[0] += del[0] * J[0] * inv_dt;
-      virial[1] += del[1] * J[1] * inv_dt;
-      virial[2] += del[2] * J[2] * inv_dt;
-      virial[3] += del[0] * J[1] * inv_dt;
-      virial[4] += del[0] * J[2] * inv_dt;
-      virial[5] += del[1] * J[2] * inv_dt;
-    }
+    if (VIRIAL) tally_virial(ci, cj, del, J, inv_dt);
   }
+}
+
+/* the impulse over the step acts as the mean force J/dt along r_ij; each pair is swept
+   once, on one rank, and each canonical copy gets half of it */
+void FixShardlowRot::tally_virial(int ci, int cj, const double *del, const double *J,
+                                  double inv_dt)
+{
+  const double w[6] = {del[0] * J[0] * inv_dt, del[1] * J[1] * inv_dt, del[2] * J[2] * inv_dt,
+                       del[0] * J[1] * inv_dt, del[0] * J[2] * inv_dt, del[1] * J[2] * inv_dt};
+  if (vflag_global)
+    for (int k = 0; k < 6; k++) virial[k] += w[k];
+  if (vflag_atom)
+    for (int k = 0; k < 6; k++) {
+      vatom[ci][k] += 0.5 * w[k];
+      vatom[cj][k] += 0.5 * w[k];
+    }
+  asym(ci, cj, atom->nlocal, 1, J[0] * inv_dt, J[1] * inv_dt, J[2] * inv_dt, del[0], del[1],
+       del[2]);
 }
 
 int FixShardlowRot::pack_forward_comm(int n, int *list_, double *buf, int pbc_flag, int *pbc)
@@ -633,10 +682,19 @@ void FixShardlowRot::unpack_forward_comm(int n, int first, double *buf)
   }
 }
 
-/* a ghost's increments go to its owner and are cleared for the next colour */
+/* a ghost's increments go to its owner and are cleared for the next colour; after the
+   sweep, its per-atom virial */
 int FixShardlowRot::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (reverse_virial) {
+    for (int i = first; i < first + n; i++) {
+      for (int k = 0; k < 6; k++) buf[m++] = vatom[i][k];
+      if (asym.atom)
+        for (int k = 0; k < DPDRotAsym::NASYM; k++) buf[m++] = asym.atom[DPDRotAsym::NASYM * i + k];
+    }
+    return m;
+  }
   for (int i = first; i < first + n; i++) {
     for (int d = 0; d < 3; d++) buf[m++] = std::exchange(dv[3 * i + d], 0.0);
     for (int d = 0; d < 3; d++) buf[m++] = std::exchange(dw[3 * i + d], 0.0);
@@ -649,6 +707,15 @@ void FixShardlowRot::unpack_reverse_comm(int n, int *list_, double *buf)
   // owners apply the increments; a ghost relays them in a later (earlier-staged) swap
   const int nlocal = atom->nlocal;
   int m = 0;
+  if (reverse_virial) {
+    for (int k = 0; k < n; k++) {
+      const int j = list_[k];
+      for (int d = 0; d < 6; d++) vatom[j][d] += buf[m++];
+      if (asym.atom)
+        for (int d = 0; d < DPDRotAsym::NASYM; d++) asym.atom[DPDRotAsym::NASYM * j + d] += buf[m++];
+    }
+    return;
+  }
   for (int k = 0; k < n; k++) {
     const int j = list_[k];
     double *vj = j < nlocal ? atom->v[j] : &dv[3 * j];

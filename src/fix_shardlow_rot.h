@@ -17,6 +17,7 @@ FixStyle(shardlow/rot,FixShardlowRot);
 
 #include "dpd_rot_noise.h"
 #include "dpd_rot_shardlow.h"
+#include "dpdrot_asym_virial.h"
 
 #include <cstdint>
 #include <unordered_map>
@@ -33,6 +34,15 @@ class FixShardlowRot : public Fix {
   void init_list(int, class NeighList *) override;
   void setup(int) override;
   void initial_integrate(int) override;
+
+  // The stress of noncentral forces (computes pressure/rot and stress/rot/atom): this
+  // rank's antisymmetric virial A of the step's impulses (J/dt along r_ij, as the
+  // virial), xy xz yz, and per atom (rows of 3, owned atoms), tallied on the steps of the
+  // virial when the pair style has a request (PairDPDRot::request_asymmetric_virial).
+  // The per-atom virial (vatom, and A) of pairs with a ghost canonical copy reaches the
+  // owner within the step.
+  const double *asymmetric_virial() const { return asym_virial; }
+  const double *asymmetric_vatom() const { return asym.atom; }
 
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -117,8 +127,18 @@ class FixShardlowRot : public Fix {
   void order_sweep(const std::vector<size_t> &order);
   void prepare_active(double dt);
   // GHOSTS: canonical copies may be ghosts (several ranks); VREMAP: Lees-Edwards image
-  // velocities; VIRIAL: accumulate the impulse virial
+  // velocities; VIRIAL: accumulate the impulse virial (global and/or per atom)
   template <bool GHOSTS, bool VREMAP, bool VIRIAL> void sweep_colour(int colour, double dt);
+
+  // the virial of the step besides the global one: the antisymmetric part and the
+  // per-atom values (canonical copies, ghosts included), zeroed by virial_setup()
+  PairDPDRot *pair;               // the pair style (init): the request for A
+  double asym_virial[DPDRotAsym::NASYM];
+  std::vector<double> asym_vatom;
+  DPDRotAsym::Tally asym;         // this step's targets of A (nullptr: not tallied)
+  bool reverse_virial;            // the reverse comm carries per-atom virials, not kicks
+  void virial_setup();
+  void tally_virial(int ci, int cj, const double *del, const double *J, double inv_dt);
 };
 
 }    // namespace LAMMPS_NS

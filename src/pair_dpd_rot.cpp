@@ -83,13 +83,36 @@ void PairDPDRot::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int inum = list->inum;
+  const DPDRotAsym::Tally asym = asym_setup(1);
   auto tally = [&](int i, int j, double evdwl, double fx, double fy, double fz, double dx,
                    double dy, double dz) {
     ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, dx, dy, dz);
+    asym(i, j, nlocal, newton_pair, fx, fy, fz, dx, dy, dz);
   };
 
   eval_dispatch(0, inum, f, torque, tally);
   check_finite_forces();
+}
+
+/* ----------------------------------------------------------------------
+   the antisymmetric virial of this step, where requested and the virial is tallied
+------------------------------------------------------------------------- */
+
+DPDRotAsym::Tally PairDPDRot::asym_setup(int nthreads)
+{
+  DPDRotAsym::Tally t;
+  if (vflag_global && (asym_request & DPDRotAsym::GLOBAL)) {
+    std::fill(asym_virial, asym_virial + DPDRotAsym::NASYM, 0.0);
+    t.global = asym_virial;
+  }
+  if (vflag_atom && (asym_request & DPDRotAsym::PERATOM)) {
+    const size_t nall = atom->nlocal + atom->nghost;
+    const size_t rows = static_cast<size_t>(nthreads) * atom->nmax;
+    if (asym_vatom.size() < DPDRotAsym::NASYM * rows) asym_vatom.resize(DPDRotAsym::NASYM * rows);
+    std::fill_n(asym_vatom.begin(), DPDRotAsym::NASYM * nthreads * nall, 0.0);
+    t.atom = asym_vatom.data();
+  }
+  return t;
 }
 
 /* ----------------------------------------------------------------------
@@ -245,6 +268,8 @@ void PairDPDRot::init_style()
                         "got {}", force->special_lj[k]);
   neighbor->add_request(this);
   box_checked = false;
+  // computes pressure/rot and stress/rot/atom, initialised after this, renew theirs
+  asym_request = DPDRotAsym::NONE;
   // full dynamics unless a fix shardlow/rot, initialised after this, takes the friction
   // and noise over (use_conservative_only)
   conservative_only = false;
@@ -437,4 +462,11 @@ void *PairDPDRot::extract(const char *str, int &dim)
   dim = 0;
   if (strcmp(str, "temperature") == 0) return (void *) &temperature;
   return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairDPDRot::memory_usage()
+{
+  return Pair::memory_usage() + static_cast<double>(asym_vatom.capacity()) * sizeof(double);
 }

@@ -16,6 +16,7 @@ PairStyle(dpd/rot,PairDPDRot);
 
 #include "dpd_rot_kernel.h"
 #include "dpd_rot_noise.h"
+#include "dpdrot_asym_virial.h"
 
 #include <vector>
 
@@ -39,6 +40,7 @@ class PairDPDRot : public Pair {
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
+  double memory_usage() override;
 
   // Pair loop over ilist[iifrom..iito), shared by the serial and OpenMP styles:
   // forces and torques go to f/torque, tally(i, j, evdwl, fx, fy, fz, dx, dy, dz)
@@ -72,6 +74,20 @@ class PairDPDRot : public Pair {
   };
   View view() const;
 
+  // The contract with computes pressure/rot and stress/rot/atom, the stress of noncentral
+  // forces: their init() asks for the antisymmetric part A of the virial
+  // (dpdrot_asym_virial.h), DPDRotAsym::GLOBAL and/or PERATOM. From then until this
+  // style's next init_style(), compute() tallies A on the steps it tallies the virial
+  // (vflag_global, vflag_atom), beside it; fix shardlow/rot follows the same request for
+  // its impulses. Without a request nothing is tallied: forces and the loop without
+  // virial do not change.
+  void request_asymmetric_virial(int which) { asym_request |= which; }
+  int asymmetric_request() const { return asym_request; }
+  // this rank's A of the last compute() (xy, xz, yz), and per atom (rows of 3, local
+  // atoms, ghosts too with newton_pair); valid on the steps they were tallied
+  const double *asymmetric_virial() const { return asym_virial; }
+  const double *asymmetric_vatom() const { return asym_vatom.empty() ? nullptr : asym_vatom.data(); }
+
  protected:
   double temperature, cut_global;    // T in temperature units: kT = boltz T
   int seed;
@@ -89,6 +105,13 @@ class PairDPDRot : public Pair {
 
   bool box_checked;
   bool conservative_only = false;    // fix shardlow/rot handles friction and noise
+
+  int asym_request = DPDRotAsym::NONE;
+  double asym_virial[DPDRotAsym::NASYM] = {0.0, 0.0, 0.0};
+  // per atom; the /omp style keeps one block of nall rows per thread, as Pair::vatom
+  std::vector<double> asym_vatom;
+  // zero A where this step tallies it, as ev_init zeroes the virial (after ev_init)
+  DPDRotAsym::Tally asym_setup(int nthreads);
 
   double kT() const;
   void allocate();

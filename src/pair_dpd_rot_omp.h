@@ -16,6 +16,8 @@ PairStyle(dpd/rot/omp,PairDPDRotOMP);
 #include "pair_dpd_rot.h"
 #include "dpdrot_thr_omp.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairDPDRotOMP : public PairDPDRot, public DPDRotThrOMP {
@@ -23,6 +25,9 @@ class PairDPDRotOMP : public PairDPDRot, public DPDRotThrOMP {
   PairDPDRotOMP(class LAMMPS *);
   void compute(int, int) override;
   double memory_usage() override;
+
+ private:
+  std::vector<double> asym_thr;    // each thread's A, a cache line apart
 };
 
 }    // namespace LAMMPS_NS

@@ -157,6 +157,25 @@ CASES = [
      "fix 1 all nve/sphere\n", "needs neighbor style bin", 2),
     ("shardlow_box_too_small", box(L=2.5) + ROT + ROT_COEFF + "fix s all shardlow/rot\n"
      "fix 1 all nve/sphere\n", "at least 2 (cutoff + skin) = 2.6, found 2.5 along x"),
+    # --- compute pressure/rot, stress/rot/atom
+    ("pressure_rot_missing_args", ROT_OK + "compute p all pressure/rot\n",
+     "Illegal compute pressure/rot command: missing argument"),
+    ("pressure_rot_not_group_all", ROT_OK + "group one type 1\ncompute p one pressure/rot NULL virial\n",
+     "Compute pressure/rot must use group all, not one"),
+    ("pressure_rot_no_temperature", ROT_OK + "compute p all pressure/rot hot\n",
+     "Could not find compute pressure/rot temperature compute ID hot"),
+    ("pressure_rot_not_a_temperature", ROT_OK + "compute e all pe\ncompute p all pressure/rot e\n",
+     "Compute pressure/rot: compute e does not compute temperature"),
+    ("pressure_rot_null_temperature_with_ke", ROT_OK + "compute p all pressure/rot NULL\n",
+     "with temperature NULL needs keywords that leave out the kinetic part"),
+    ("pressure_rot_unknown_keyword", ROT_OK + "compute p all pressure/rot NULL stress\n",
+     "Unknown compute pressure/rot keyword: stress"),
+    ("stress_rot_atom_no_temperature", ROT_OK + "compute s all stress/rot/atom hot\n",
+     "Could not find compute stress/rot/atom temperature compute ID hot"),
+    ("stress_rot_atom_unknown_keyword", ROT_OK + "compute s all stress/rot/atom NULL spin\n",
+     "Unknown compute stress/rot/atom keyword: spin"),
+    ("stress_rot_atom_no_group", ROT_OK + "compute s nosuch stress/rot/atom NULL\n",
+     "Could not find compute stress/rot/atom group ID nosuch"),
 ]
 
 

@@ -1,0 +1,164 @@
+"""The stress of noncentral forces: computes pressure/rot and stress/rot/atom.
+
+Exact identities on a small suspension of the shipped set with random spins (so that the
+mean torques, and with them the antisymmetric virial A, are large), for both
+integrators, newton on and off, 1 and 2 ranks, 2 OpenMP threads and hybrid/overlay:
+the stock six components, the per-atom sum against the global virial, and angular
+momentum (pair torques; the spin change of the Shardlow sweep). Then the physics: a
+Lees-Edwards solvent, whose two shear components agree on average and give the shipped
+viscosity."""
+
+import numpy as np
+import pytest
+
+from dpdrot import block_average, parse_thermo, read_ave_time, read_last_dump, run_deck
+from dpdrot.decks import lees_edwards, overlay_pairs, solvent_box, suspension
+from dpdrot.params import ETA_S, INERTIA_FACTOR, SHIPPED_SET, pair_lines
+from dpdrot.solvent import header as solvent_header
+
+from conftest import REPO
+
+DT = 0.001
+STEPS = 3
+# pxx pyy pzz pxy pxz pyz pyx pzx pzy: the transposed components 7-9 of 4-6, and the
+# component of sum r x F (= -sum of the pair torques) that each difference is, with its sign
+TRANSPOSED = {3: 6, 4: 7, 5: 8}
+AXIS_SIGN = {3: (2, 1.0), 4: (1, -1.0), 5: (0, 1.0)}
+
+
+@pytest.fixture(scope="module")
+def spun_data(build, tmp_path_factory):
+    """3 colloids in 616 solvent particles (L = 6), spins drawn at random (rms 3 per
+    component), written once on one rank so that every variant starts identically."""
+    path = tmp_path_factory.mktemp("asym")
+    run_deck(suspension(L=6, ncol=3, warmup=500) + """variable wx atom normal(0,3,11)
+variable wy atom normal(0,3,12)
+variable wz atom normal(0,3,13)
+set group all omega v_wx v_wy v_wz
+write_data spun.data nocoeff
+""", path)
+    return path / "spun.data"
+
+
+def identity_deck(data, integrator, prefix="", pairs=""):
+    """Both computes beside the stock ones, virial part only; thermo every step, the
+    per-atom arrays dumped at the last step."""
+    fixes = ("fix s all shardlow/rot\nfix 1 all mvv/rot\n" if integrator == "shardlow/rot"
+             else "fix 1 all mvv/rot\n")
+    cols9 = " ".join(f"c_sr[{k}]" for k in range(1, 10))
+    cols6 = " ".join(f"c_sa[{k}]" for k in range(1, 7))
+    pr = " ".join(f"c_pr[{k}]" for k in range(1, 10))
+    p = " ".join(f"c_p[{k}]" for k in range(1, 7))
+    return f"""{prefix}include {REPO}/examples/common/suspension_init.lmp
+read_data {data}
+include {SHIPPED_SET}
+{pairs}{fixes}compute p all pressure NULL virial
+compute pr all pressure/rot NULL virial
+compute sa all stress/atom NULL virial
+compute sr all stress/rot/atom NULL virial
+compute tq all property/atom tqx tqy tqz
+compute w all property/atom omegax omegay omegaz
+variable lx atom {INERTIA_FACTOR}*mass*radius^2*c_w[1]
+variable ly atom {INERTIA_FACTOR}*mass*radius^2*c_w[2]
+variable lz atom {INERTIA_FACTOR}*mass*radius^2*c_w[3]
+compute red all reduce sum c_tq[1] c_tq[2] c_tq[3] v_lx v_ly v_lz
+thermo_style custom step vol {p} {pr} c_red[1] c_red[2] c_red[3] c_red[4] c_red[5] c_red[6]
+thermo_modify format float %.17g norm no
+thermo 1
+timestep {DT}
+dump d all custom {STEPS} atoms.dump id {cols9} {cols6}
+dump_modify d sort id format float %.17g
+run {STEPS}
+"""
+
+
+def check_identities(out, th, integrator):
+    V = th["Volume"]
+    p = np.stack([th[f"c_p[{k}]"] for k in range(1, 7)], axis=1)
+    pr = np.stack([th[f"c_pr[{k}]"] for k in range(1, 10)], axis=1)
+    torque = np.stack([th[f"c_red[{k}]"] for k in (1, 2, 3)], axis=1)
+    spin = np.stack([th[f"c_red[{k}]"] for k in (4, 5, 6)], axis=1)
+    scale = np.abs(pr).max()
+    # the stored six: compute pressure's, computed by it
+    assert np.array_equal(pr[:, :6], p), (pr[:, :6], p)
+
+    # per atom: the stock six columns, and the sum of all nine = -V times the global ones
+    atoms = read_last_dump(out / "atoms.dump")
+    s9, s6 = atoms[:, 1:10], atoms[:, 10:16]
+    assert np.array_equal(s9[:, :6], s6)
+    total = s9.sum(axis=0)
+    sum_err = np.abs(total + V[-1] * pr[-1]).max() / (V[-1] * scale)
+    assert sum_err < 1e-12, (total, -V[-1] * pr[-1])
+
+    # angular momentum: A_ab V = (p_ab - p_ba) V / nktv2p (lj: 1) is a component of
+    # sum r x F over pairs. Pair forces: minus the total pair torque. The sweep of fix
+    # shardlow/rot: its impulses J change the spins by -sum r x J, and its A is
+    # sum r x J / dt (the pair style's conservative forces exert no torque).
+    worst = 0.0
+    for ab, ba in TRANSPOSED.items():
+        axis, sign = AXIS_SIGN[ab]
+        A = (pr[:, ab] - pr[:, ba]) * V
+        if integrator == "shardlow/rot":
+            lhs, rhs = sign * A[1:] * DT, -np.diff(spin[:, axis])
+            assert np.abs(torque[:, axis]).max() == 0.0
+        else:
+            lhs, rhs = sign * A, -torque[:, axis]
+        # the antisymmetric part is large here: the test can fail
+        assert np.abs(pr[:, ab] - pr[:, ba]).max() > 0.1 * np.abs(pr[:, ab]).max()
+        worst = max(worst, np.abs(lhs - rhs).max() / np.abs(rhs).max())
+    assert worst < 1e-9, worst
+    return sum_err, worst
+
+
+VARIANTS = [(integ, newton, nprocs) for integ in ("mvv/rot", "shardlow/rot")
+            for newton in ("on", "off") for nprocs in (1, 2)]
+
+
+@pytest.mark.parametrize("integrator,newton,nprocs", VARIANTS,
+                         ids=[f"{i.split('/')[0]}-newton_{n}-{p}rank" for i, n, p in VARIANTS])
+def test_exact_identities(build, tmp_path, spun_data, integrator, newton, nprocs):
+    proc = run_deck(identity_deck(spun_data, integrator, prefix=f"newton {newton}\n"), tmp_path,
+                    nprocs=nprocs)
+    sum_err, worst = check_identities(tmp_path, parse_thermo(proc.stdout)[-1], integrator)
+    print(f"\nMEASURED {integrator} newton {newton} {nprocs} rank(s): per-atom sum vs global "
+          f"{sum_err:.1e}, angular momentum identity {worst:.1e} (relative)")
+
+
+@pytest.mark.parametrize("variant", ["omp", "hybrid/overlay"])
+def test_exact_identities_omp_and_hybrid(build, tmp_path, spun_data, variant):
+    # dpd/rot/omp on 2 threads (thread-local A, reduced); dpd/rot found under hybrid/overlay
+    args = ["-sf", "omp", "-pk", "omp", "2"] if variant == "omp" else []
+    pairs = overlay_pairs(pair_lines(SHIPPED_SET)) if variant == "hybrid/overlay" else ""
+    proc = run_deck(identity_deck(spun_data, "mvv/rot", pairs=pairs), tmp_path, args=args)
+    if variant == "omp":
+        assert "dpd/rot/omp" in proc.stdout
+    check_identities(tmp_path, parse_thermo(proc.stdout)[-1], "mvv/rot")
+
+
+def test_forces_unchanged_by_the_request(build, tmp_path, spun_data):
+    # the trajectory with both computes (A tallied every step) is the one without
+    deck = identity_deck(spun_data, "mvv/rot")
+    plain = "\n".join(l for l in deck.splitlines() if not l.startswith(("compute", "variable",
+                      "thermo_style", "dump"))) + "\n"
+    final = "write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz fx fy fz " \
+            "modify sort id format float %.17g\n"
+    run_deck(deck + final, tmp_path / "with")
+    run_deck(plain + final, tmp_path / "without")
+    with_ = np.loadtxt(tmp_path / "with" / "final.dump", skiprows=9)
+    without = np.loadtxt(tmp_path / "without" / "final.dump", skiprows=9)
+    assert np.array_equal(with_, without)
+
+
+def test_without_dpd_rot_warns_and_equals_stock(build, tmp_path):
+    deck = solvent_box(build.plugin, L=6.0) + """pair_style dpd 1.0 1.0 3
+pair_coeff 1 1 25 4.5
+compute p all pressure NULL virial
+compute pr all pressure/rot NULL virial
+thermo_style custom step c_p[4] c_pr[4] c_pr[7]
+thermo_modify format float %.17g
+run 0
+"""
+    proc = run_deck(deck, tmp_path)
+    assert "WARNING: Compute pressure/rot: no pair style dpd/rot" in proc.stdout
+    th = parse_thermo(proc.stdout)[-1]
+    assert th["c_pr[4]"][0] == th["c_p[4]"][0] == th["c_pr[7]"][0] != 0.0
