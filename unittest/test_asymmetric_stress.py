@@ -12,8 +12,9 @@ import numpy as np
 import pytest
 
 from dpdrot import block_average, parse_thermo, read_ave_time, read_last_dump, run_deck
-from dpdrot.decks import lees_edwards, overlay_pairs, solvent_box, suspension
-from dpdrot.params import ETA_S, INERTIA_FACTOR, SHIPPED_SET, pair_lines
+from dpdrot.decks import overlay_pairs, solvent_box, suspension
+from dpdrot.params import ETA_S, INERTIA_FACTOR, SHIPPED_SET, pair_lines, value
+from dpdrot.rheology import lees_edwards_viscosity
 from dpdrot.solvent import header as solvent_header
 
 from conftest import REPO
@@ -162,3 +163,41 @@ run 0
     assert "WARNING: Compute pressure/rot: no pair style dpd/rot" in proc.stdout
     th = parse_thermo(proc.stdout)[-1]
     assert th["c_pr[4]"][0] == th["c_p[4]"][0] == th["c_pr[7]"][0] != 0.0
+
+
+def test_lees_edwards_solvent_shear_stress(build, tmp_path):
+    """The shipped solvent (density 3, gammaS > 0) under Lees-Edwards shear at the
+    production step (fix shardlow/rot + mvv/rot): the mean torque vanishes, so <p_xy> and
+    <p_yx> agree, and eta = -<p_yx> / rate is the reverse-Poiseuille viscosity ETA_S.
+    L = 8 for 70 time units, stress sampled every step (10-step means, 20 blocks)."""
+    L, rate, dt = 8, 0.5, value("dt_production")
+    equil, steps, every = round(5 / dt), round(70 / dt), 10
+    deck = solvent_header(build.plugin, L, rate) + f"""fix 0 all shardlow/rot
+fix 1 all mvv/rot
+fix 2 all deform 1 xy erate {rate} remap v
+compute td all temp/deform
+compute pr all pressure/rot td
+timestep {dt}
+thermo 1000
+run {equil}
+fix ave all ave/time 1 {every} {every} c_pr[4] c_pr[7] file stress.txt
+run {steps}
+"""
+    run_deck(deck, tmp_path)
+    _, data = read_ave_time(tmp_path / "stress.txt")
+    pxy, pyx = data[:, 1], data[:, 2]
+    assert len(pxy) == steps // every
+    sxy, syx, diff = block_average(pxy), block_average(pyx), block_average(pxy - pyx)
+    eta, eta_se = lees_edwards_viscosity(pyx, rate)
+    eta_xy, eta_xy_se = lees_edwards_viscosity(pxy, rate)
+    print(f"\nMEASURED Lees-Edwards solvent L = {L}, rate {rate}, dt {dt}, {steps * dt:g} time "
+          f"units: <p_xy> = {sxy}, <p_yx> = {syx}, <p_xy - p_yx> = {diff}; "
+          f"eta = -<p_yx>/rate = {eta:.4g} +- {eta_se:.2g} (-<p_xy>/rate = {eta_xy:.4g} +- "
+          f"{eta_xy_se:.2g}), ETA_S = {ETA_S}")
+    # the two shear components: equal on average (their difference is minus the mean torque
+    # per volume, a time derivative of the spin angular momentum)
+    assert abs(diff.mean) < 3 * diff.sem, diff
+    assert abs(diff.mean) < 0.02 * abs(syx.mean)
+    # the momentum flux gives the shipped viscosity (whose own error, doc/calibration.md,
+    # is a small fraction of this run's)
+    assert abs(eta - ETA_S) < 3 * eta_se, (eta, eta_se)

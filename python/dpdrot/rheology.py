@@ -37,6 +37,7 @@ def lees_edwards_viscosity(pxy, shear_rate, nblocks=20):
     standard error, from a series of P_xy samples (a Lees-Edwards run's c_p[4] thermo column
     or fix ave/time output, see decks.lees_edwards). The one Lees-Edwards viscosity of the
     package. LAMMPS's xy component is sum r_x F_y: it is the momentum flux only when the
-    pair virial is symmetric on average (spins free)."""
+    pair virial is symmetric on average (spins free); compute pressure/rot's 7th component
+    p_yx (sum r_y F_x) is the momentum flux always."""
     s = block_average(-np.asarray(pxy, dtype=float) / shear_rate, nblocks)
     return s.mean, s.sem
