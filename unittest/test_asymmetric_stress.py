@@ -136,9 +136,11 @@ def test_exact_identities_omp_and_hybrid(build, tmp_path, spun_data, variant):
     check_identities(tmp_path, parse_thermo(proc.stdout)[-1], "mvv/rot")
 
 
-def test_forces_unchanged_by_the_request(build, tmp_path, spun_data):
-    # the trajectory with both computes (A tallied every step) is the one without
-    deck = identity_deck(spun_data, "mvv/rot")
+@pytest.mark.parametrize("integrator", ["mvv/rot", "shardlow/rot"])
+def test_trajectory_unchanged_by_the_request(build, tmp_path, spun_data, integrator):
+    # the trajectory with both computes (A tallied every step, per atom too) is the one
+    # without (virial every step there too: the default thermo prints the pressure)
+    deck = identity_deck(spun_data, integrator)
     plain = "\n".join(l for l in deck.splitlines() if not l.startswith(("compute", "variable",
                       "thermo_style", "dump"))) + "\n"
     final = "write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz fx fy fz " \
