@@ -203,3 +203,35 @@ run {steps}
     # the momentum flux gives the shipped viscosity (whose own error, doc/calibration.md,
     # is a small fraction of this run's)
     assert abs(eta - ETA_S) < 3 * eta_se, (eta, eta_se)
+
+
+def test_frozen_spins_momentum_flux_is_the_profile_viscosity(build, tmp_path):
+    """The shipped solvent with every spin held at zero (mvv/rot nospin all), where the
+    mean torque does not vanish: LAMMPS's p_xy misses most of the stress (doc/calibration.md:
+    0.82 against 6.86), while -<p_yx>/rate, the x-momentum flux across planes of constant y,
+    must give the viscosity that an independent measurement, the velocity profile of
+    reverse Poiseuille flow of the same fluid, gives. Both at L = 8, dt 0.005."""
+    from dpdrot.solvent import rpf
+    L, rate, dt, integrator = 8, 0.5, 0.005, "mvv/rot nospin all"
+    _, _, eta_rpf, eta_rpf_se = rpf(build, tmp_path / "rpf", L, round(60 / dt), integrator,
+                                    0.3, dt)
+    deck = solvent_header(build.plugin, L, rate) + f"""fix 1 all {integrator}
+fix 2 all deform 1 xy erate {rate} remap v
+compute td all temp/deform
+compute pr all pressure/rot td
+timestep {dt}
+run {round(5 / dt)}
+fix ave all ave/time 1 10 10 c_pr[4] c_pr[7] file stress.txt
+run {round(40 / dt)}
+"""
+    run_deck(deck, tmp_path / "le")
+    _, data = read_ave_time(tmp_path / "le" / "stress.txt")
+    eta_xy, eta_xy_se = lees_edwards_viscosity(data[:, 1], rate)
+    eta_yx, eta_yx_se = lees_edwards_viscosity(data[:, 2], rate)
+    se = np.hypot(eta_yx_se, eta_rpf_se)
+    print(f"\nMEASURED frozen spins, L = {L}, dt {dt}: RPF eta = {eta_rpf:.4g} +- {eta_rpf_se:.2g};"
+          f" Lees-Edwards -<p_yx>/rate = {eta_yx:.4g} +- {eta_yx_se:.2g}, -<p_xy>/rate = "
+          f"{eta_xy:.4g} +- {eta_xy_se:.2g}")
+    assert abs(eta_yx - eta_rpf) < 3 * se, (eta_yx, eta_rpf, se)
+    # and the stored component is far from it: the test sees the difference
+    assert eta_yx - eta_xy > 10 * np.hypot(eta_yx_se, eta_xy_se)
