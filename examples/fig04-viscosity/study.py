@@ -59,16 +59,17 @@ def case(series, phi, Pe=None, L=10, eps=0.03):
 
 def plan(name):
     if name == "readings":
-        # first what decides the question: the dilute limit of every series, then the new
-        # readings at 0.2 and 0.4, then the rotational and standard series there (recorded
-        # before with LAMMPS's p_xy), then the other volume fractions
-        cases = [case("rot", 0.0, eps=0.01), case("std", 0.0, eps=0.01)]
-        cases += [case(s, 0.05, eps=0.015) for s in ("rot", "std", "frozen", "colloid-std")]
-        order = [(phi, ("frozen", "colloid-std")) for phi in (0.2, 0.4)]
-        order += [(phi, ("rot", "std")) for phi in (0.2, 0.4)]
-        order += [(phi, ("rot", "std", "frozen", "colloid-std")) for phi in (0.1, 0.3, 0.5)]
-        for phi, series in order:
-            cases += [case(s, phi) for s in series]
+        # first what decides the question: the new readings at 0.2 and 0.4 against the
+        # rotational and standard series recorded there (doc/calibration.md), then the
+        # dilute limit of every series, then the rotational and standard series again (with
+        # p_yx) and the other volume fractions
+        cases = [case("rot", 0.0, eps=0.02), case("std", 0.0, eps=0.02)]
+        order = [(phi, ("frozen", "colloid-std"), 0.03) for phi in (0.2, 0.4)]
+        order += [(0.05, ("rot", "std", "frozen", "colloid-std"), 0.02)]
+        order += [(phi, ("rot", "std"), 0.03) for phi in (0.2, 0.4)]
+        order += [(phi, ("rot", "std", "frozen", "colloid-std"), 0.03) for phi in (0.1, 0.3, 0.5)]
+        for phi, series, eps in order:
+            cases += [case(s, phi, eps=eps) for s in series]
         return cases
     if name == "zero-shear":
         cases = [case("rot", 0.0, Pe=1, eps=0.01)]
