@@ -3,10 +3,11 @@
 import numpy as np
 import pytest
 
-from dpdrot import LammpsError, parse_thermo, read_dump_box, read_dump_frames, run_deck
-from dpdrot.decks import GROUP_TEMPERATURES, suspension
+from dpdrot import (LammpsError, mean_sem, parse_thermo, read_dump_box, read_dump_cells,
+                    read_dump_frames, run_deck)
+from dpdrot.decks import COLLOID_SNAPSHOT, GROUP_TEMPERATURES, suspension
 from dpdrot.params import colloid_volume, value
-from dpdrot.structure import rdf
+from dpdrot.structure import disorder, rdf
 
 
 def build_and_run(tmp_path, phi, L, box="ortho", steps=5000, nprocs=2):
@@ -48,3 +49,47 @@ def test_builder_tilted_box_and_bad_input(build, tmp_path):
     with pytest.raises(LammpsError) as err:
         build_and_run(tmp_path / "bad", 0.3, 7.0, box="round", steps=10)
     assert "box = round" in str(err.value)
+
+
+# Q6 over its independent-bond value (dpdrot.structure.bond_order_random) of disordered
+# states, measured on configurations other than those tested below (doc/structure.md,
+# bench/builder_structure.py): at phi = 0.4 the equilibrium fluid (the colloids alone after
+# 200 time units of Langevin dynamics, from the fcc-lattice and the disordered builder
+# alike, 28 configurations); at phi = 0.64, where the equilibrium state is a crystal, the
+# builder's start in a box of side 14 (2.7 x the colloids: box-wide order would grow with
+# the box, the disordered value does not; 8 configurations). (mean, standard error)
+DISORDERED_Q6 = {0.4: (1.66, 0.07), 0.64: (2.78, 0.12)}
+FCC_Q6 = 0.575
+
+
+@pytest.mark.parametrize("phi, seeds", [(0.4, 8), (0.64, 6)])
+def test_builder_start_is_disordered(build, tmp_path, phi, seeds):
+    """Straight after the builder (L = 10, seeds 1..n): Q6 at its disordered value and far
+    below fcc, the contact pairs isotropic, no deep overlap. The fcc-lattice builder this
+    replaced fails at phi = 0.4 (doc/structure.md): Q6 / random 2.5, <cos 4 theta> -0.15
+    (its lattice's diagonals), the 15-75 degree share 1.1."""
+    frames, boxes = [], []
+    for seed in range(1, seeds + 1):
+        run_deck(suspension(L=10.0, phi=phi, build_seed=seed) + COLLOID_SNAPSHOT,
+                 tmp_path / f"seed{seed}", nprocs=1)
+        frames.append(read_dump_frames(tmp_path / f"seed{seed}/col.dump", ["x", "y", "z"])[0])
+        boxes.append(read_dump_cells(tmp_path / f"seed{seed}/col.dump")[0])
+    d = disorder(frames, boxes)
+    print(f"\nMEASURED builder start at phi = {phi}: {d}")
+    # no more bond order than the disordered reference (one-sided: a fresh compression
+    # lies between the independent-bond value, 1, and the equilibrium fluid; measured
+    # 1.50 +- 0.09 at phi = 0.4 over 16 builds)
+    q, q_se = mean_sem(d.q6_ratio)
+    ref, ref_se = DISORDERED_Q6[phi]
+    assert q < ref + 3 * np.hypot(q_se, ref_se), (q, q_se)
+    assert d.q6.max() < FCC_Q6 / 4, d.q6
+    # isotropic contacts, errors over the configurations: the (x, y) 15-75 degree sector
+    # holds its isotropic share, and no 4-fold (lattice) pattern in any plane
+    share, share_se = d.flow_plane.over_frames("share")
+    assert abs(share - 1) < 3 * share_se, (share, share_se)
+    cos4, cos4_se = d.all_planes.over_frames("cos4")
+    assert abs(cos4) < 3 * cos4_se, (cos4, cos4_se)
+    # no pair inside 1.7 (U = 28 kT); at phi = 0.64 the set's colloids (Barker-Henderson
+    # diameter 2.03 R) are beyond random close packing, so contacts inside 2R are expected
+    # (measured 1.5 per colloid, closest 1.74 over 16 builds; doc/structure.md)
+    assert d.min_distance > 1.7, d.min_distance

@@ -3,17 +3,18 @@
   params     the shipped parameter set (potentials/suspension.lmp) for Python
   runner     run decks through build/lmp          readers   every output file format
   decks      shared decks (the suspension builder)  stats     block averages, standard errors
-  structure  g(r)      flow  reverse Poiseuille     rheology  Lees-Edwards viscosity, eqs 14-17
+  structure  g(r), plane g, Q6, contact angles, strings and psi6 (any periodic box)
+  flow       reverse Poiseuille, velocity profiles    rheology  Lees-Edwards viscosity, eqs 14-17
   hydro      single-sphere references               solvent   solvent viscosity and diffusion
   figure     the examples' figure recipe (Agg, PNG + CSV, printed comparison)"""
 
 from .runner import Build, LammpsError, run_deck  # noqa: F401
 from .readers import (loop_times, parse_thermo, read_ave_chunk, read_ave_time,  # noqa: F401
-                      read_csv, read_dump_box, read_dump_frames, read_last_dump,
-                      read_pair_table)
+                      read_csv, read_dump_box, read_dump_cells, read_dump_frames,
+                      read_last_dump, read_pair_table)
 from .stats import (BlockStats, block_average, diffusion_coefficient, mean_sem,  # noqa: F401
                     msd_multi_origin, ratio_error)
 from .structure import rdf  # noqa: F401
-from .flow import (RPFFit, centre_fit, local_shear_rate, rpf_shear_stress,  # noqa: F401
-                   rpf_viscosity)
+from .flow import (Profile, RPFFit, centre_fit, local_shear_rate, rpf_shear_stress,  # noqa: F401
+                   rpf_viscosity, shear_rate_profile, velocity_profile)
 from .rheology import lees_edwards_viscosity  # noqa: F401

@@ -93,13 +93,18 @@ run {steps}
 """
 
 
+BUILDER = REPO / "examples" / "common" / "suspension.lmp"
+
+
 def suspension(L=10.0, phi=None, ncol=None, set_file="suspension.lmp", box="ortho",
-               pairs=None, **variables):
+               pairs=None, builder=BUILDER, **variables):
     """A deck that builds a suspension with examples/common/suspension.lmp: parameter set
     set_file from potentials/, a cubic box of side L at volume fraction phi, or with exactly
     ncol colloids; box "tilted" for fix deform. Further builder variables (build_seed,
     warmup) as keywords. pairs, if given, replaces the set's pair style after the build
-    (e.g. overlay_pairs(...)). Leaves groups sol and col, velocities at the set's T."""
+    (e.g. overlay_pairs(...)). builder: another file with the builder's interface (to
+    compare with an earlier version). Leaves groups sol and col, velocities at the set's
+    T."""
     if (phi is None) == (ncol is None):
         raise ValueError("give phi or ncol")
     if ncol is not None:
@@ -108,8 +113,12 @@ def suspension(L=10.0, phi=None, ncol=None, set_file="suspension.lmp", box="orth
     settings = dict(PATHS, L=L, phi=f"{phi:.12g}", set=set_file, box=box, **variables)
     lines = [f"include {REPO}/examples/common/suspension_init.lmp"]
     lines += [f"variable {k} index {v}" for k, v in settings.items()]
-    lines += [f"include {REPO}/examples/common/suspension.lmp"]
+    lines += [f"include {builder}"]
     return "\n".join(lines) + "\n" + (pairs or "")
+
+
+# the colloid positions of the current state, id-sorted, in col.dump (dpdrot.readers)
+COLLOID_SNAPSHOT = "write_dump col custom col.dump id x y z modify sort id\n"
 
 
 def mixture(L=6.0, ncol=8, pairs=None):

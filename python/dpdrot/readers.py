@@ -68,6 +68,24 @@ def read_dump_box(path):
     return np.array([float(b.split()[1]) - float(b.split()[0]) for b in lines[k + 1:k + 4]])
 
 
+def read_dump_cells(path):
+    """The periodic cell (dpdrot.structure.Cell: lengths, tilts, lower corner) of every
+    frame of a dump, orthogonal or triclinic (the bounds of a tilted box are those of its
+    bounding box, with the tilts as third column: LAMMPS's format)."""
+    from .structure import Cell
+    out = []
+    with open(path) as fh:
+        lines = iter(fh.read().splitlines())
+    for line in lines:
+        if line.startswith("ITEM: BOX BOUNDS"):
+            rows = [next(lines).split() for _ in range(3)]
+            bounds = [(float(r[0]), float(r[1])) for r in rows]
+            tilted = "xy" in line.split()
+            out.append(Cell.from_bounds(bounds, [float(r[2]) for r in rows]) if tilted
+                       else Cell.from_bounds(bounds))
+    return out
+
+
 def read_pair_table(path, keyword=None):
     """(r, energy, force) of a pair_write table; the last section, or the one named keyword
     (pair_write appends to an existing file)."""

@@ -1,10 +1,126 @@
-"""Structure from particle coordinates: radial distribution functions in periodic
-orthogonal boxes (scipy cKDTree with periodic boundaries)."""
+"""Structure from particle coordinates in periodic boxes: radial and plane-resolved pair
+distributions, the Steinhardt bond order Q6, contact-pair angles, and strings with the
+6-fold order of their lattice (Figs 3, 5-8).
+
+Boxes are LAMMPS's: orthogonal or triclinic (a Lees-Edwards box under `fix deform xy`
+is tilted), described by a Cell. Pairs come from one routine, `pair_vectors`: the
+coordinates are mapped to fractional coordinates of the cell and wrapped, the periodic
+images within the cutoff of the cell's faces are added, and a cKDTree finds every pair
+(the images of a window larger than half the box included), so a sheared box needs no
+special treatment. `rdf` (orthogonal boxes) uses cKDTree's own periodic boxsize."""
 
 from __future__ import annotations
 
+import itertools
+from dataclasses import dataclass
+from math import factorial
+
 import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
+from scipy.special import gammaln, lpmv
+
+from .params import R_COLLOID
+
+
+@dataclass(frozen=True)
+class Cell:
+    """A periodic LAMMPS box: edge lengths (lx, ly, lz), tilts (xy, xz, yz), lower corner.
+    Its edge vectors are the columns of `h`: a = (lx, 0, 0), b = (xy, ly, 0),
+    c = (xz, yz, lz)."""
+    lengths: tuple
+    tilt: tuple = (0.0, 0.0, 0.0)
+    lo: tuple = (0.0, 0.0, 0.0)
+
+    @classmethod
+    def of(cls, box) -> "Cell":
+        """A Cell from a Cell or from the box lengths of an orthogonal box."""
+        return box if isinstance(box, Cell) else cls(tuple(float(v) for v in box))
+
+    @classmethod
+    def from_bounds(cls, bounds, tilt=(0.0, 0.0, 0.0)) -> "Cell":
+        """From the three `lo_bound hi_bound` lines of a LAMMPS dump (the bounding box of
+        a tilted cell) and its tilts."""
+        (xlo_b, xhi_b), (ylo_b, yhi_b), (zlo, zhi) = np.asarray(bounds, dtype=float)
+        xy, xz, yz = (float(t) for t in tilt)
+        xlo = xlo_b - min(0.0, xy, xz, xy + xz)
+        xhi = xhi_b - max(0.0, xy, xz, xy + xz)
+        ylo, yhi = ylo_b - min(0.0, yz), yhi_b - max(0.0, yz)
+        return cls((xhi - xlo, yhi - ylo, zhi - zlo), (xy, xz, yz), (xlo, ylo, zlo))
+
+    @property
+    def h(self) -> np.ndarray:
+        (lx, ly, lz), (xy, xz, yz) = self.lengths, self.tilt
+        return np.array([[lx, xy, xz], [0.0, ly, yz], [0.0, 0.0, lz]], dtype=float)
+
+    @property
+    def volume(self) -> float:
+        return float(np.prod(self.lengths))
+
+    def transverse(self, axis: int):
+        """(h, lo) of the 2-D periodic cell of the coordinates other than `axis` (the
+        plane a line along `axis` projects onto; e.g. strings along x onto (y, z)).
+        The projection is periodic only if the cell's edge along `axis` has no component
+        in that plane (true for x in any LAMMPS box, for z in a box without xz, yz)."""
+        h, keep = self.h, [k for k in range(3) if k != axis]
+        if np.any(h[keep, axis] != 0.0):
+            raise ValueError(f"the box tilt couples axis {axis} to the plane {keep}")
+        return h[np.ix_(keep, keep)], np.asarray(self.lo, dtype=float)[keep]
+
+
+def cells(box, nframes: int) -> list:
+    """One Cell per frame from a Cell, a box-lengths array, or a list of either."""
+    if isinstance(box, (list, tuple)) and len(box) and not np.isscalar(box[0]):
+        if len(box) != nframes:
+            raise ValueError(f"{len(box)} boxes for {nframes} frames")
+        return [Cell.of(b) for b in box]
+    return [Cell.of(box)] * nframes
+
+
+def _images(x, h, lo, r_max: float):
+    """Wrapped coordinates of x in the cell (h, lo) of any dimension, and the periodic
+    images of every point within r_max of the cell: (wrapped, images, atom of each image,
+    shift of each image as integer multiples of the edge vectors)."""
+    x = np.asarray(x, dtype=float)
+    s = np.linalg.solve(h, (x - lo).T).T
+    s -= np.floor(s)
+    wrapped = lo + s @ h.T
+    # the distance between opposite faces along each edge: 1 / |row of h^-1|
+    reach = r_max * np.linalg.norm(np.linalg.inv(h), axis=1)
+    ranges = [range(-int(np.ceil(f)), int(np.ceil(f)) + 1) for f in reach]
+    images, atoms, shifts = [], [], []
+    for n in itertools.product(*ranges):
+        n = np.array(n)
+        keep = np.all((s + n > -reach) & (s + n < 1 + reach), axis=1)
+        images.append(wrapped[keep] + h @ n)
+        atoms.append(np.flatnonzero(keep))
+        shifts.append(np.tile(n, (keep.sum(), 1)))
+    return wrapped, np.concatenate(images), np.concatenate(atoms), np.concatenate(shifts)
+
+
+def _pairs(x, h, lo, r_max: float):
+    """Every pair within r_max in the periodic cell (h, lo), once: (i, j, d) with d the
+    vector from i to the image of j (images of i itself included when the cell is
+    smaller than 2 r_max)."""
+    wrapped, images, atom, shift = _images(x, h, lo, r_max)
+    found = cKDTree(wrapped).sparse_distance_matrix(cKDTree(images), r_max,
+                                                    output_type="ndarray")
+    i, k = found["i"], found["j"]
+    j = atom[k]
+    # the pair (i, image n of j) is the pair (j, image -n of i): keep one of the two
+    n = shift[k]
+    first = n[np.arange(len(n)), np.argmax(n != 0, axis=1)]    # first nonzero component
+    keep = ((i < j) | ((i == j) & (first > 0))) & (found["v"] < r_max)
+    return i[keep], j[keep], images[k[keep]] - wrapped[i[keep]]
+
+
+def pair_vectors(x, box, r_max: float):
+    """Pairs of one configuration x (n, 3) within r_max in a periodic box (a Cell or the
+    lengths of an orthogonal box): (i, j, d) with d = x_j - x_i of the nearest image,
+    each pair once."""
+    cell = Cell.of(box)
+    return _pairs(x, cell.h, np.asarray(cell.lo, dtype=float), r_max)
 
 
 def rdf(frames_a, box, r_max: float, nbins: int, frames_b=None):
@@ -42,7 +158,6 @@ def carnahan_starling_contact(phi):
     return (1 - phi / 2) / (1 - phi) ** 3
 
 
-
 def first_peak(r, g, r_min: float = 0.0, window: float = 0.5):
     """(position, height) of the first peak of g beyond r_min: the largest g within
     `window` of the first bin where g exceeds 1 (robust to bin noise; the measured
@@ -57,33 +172,290 @@ def first_peak(r, g, r_min: float = 0.0, window: float = 0.5):
     return float(r[k]), float(g[k])
 
 
+# ---- bond-orientational order ----------------------------------------------------------
+
+def _spherical_harmonics(l: int, d):
+    """Y_lm of the directions d (n, 3) for m = 0..l, shape (l + 1, n)."""
+    d = np.asarray(d, dtype=float)
+    r = np.linalg.norm(d, axis=1)
+    cos_polar, azimuth = d[:, 2] / r, np.arctan2(d[:, 1], d[:, 0])
+    out = np.empty((l + 1, len(d)), dtype=complex)
+    for m in range(l + 1):
+        norm = np.sqrt((2 * l + 1) / (4 * np.pi) * factorial(l - m) / factorial(l + m))
+        out[m] = norm * lpmv(m, l, cos_polar) * np.exp(1j * m * azimuth)
+    return out
+
+
+def bond_order(x, box, r_cut: float, l: int = 6):
+    """Global Steinhardt bond order Q_l of one configuration: the bonds are the pairs
+    within r_cut (for colloids the first minimum of g(r), about 1.4 x 2R), and
+    Q_l = sqrt(4 pi / (2l + 1) sum_m |<Y_lm(bond)>|^2), the average over all bonds.
+    Returns (Q_l, number of bonds). An ideal fcc crystal has Q6 = 0.575 (12 neighbours);
+    a disordered configuration has Q6 of order 1 / sqrt(bonds) (bond_order_random)."""
+    bonds = pair_vectors(x, box, r_cut)[2]
+    return _steinhardt(bonds, l), len(bonds)
+
+
+def _steinhardt(bonds, l: int = 6) -> float:
+    """Q_l of a set of bond vectors (each bond once)."""
+    if l % 2:
+        raise ValueError("odd l: a bond and its reverse would cancel")
+    if len(bonds) == 0:
+        raise ValueError("no bonds")
+    q = _spherical_harmonics(l, bonds).mean(axis=1)
+    total = abs(q[0]) ** 2 + 2 * np.sum(np.abs(q[1:]) ** 2)   # |q_-m| = |q_m|
+    return float(np.sqrt(4 * np.pi / (2 * l + 1) * total))
+
+
+def bond_order_random(n_bonds, l: int = 6):
+    """(mean, standard deviation) of the global Q_l of n_bonds independent, isotropic
+    bond directions: the 2l + 1 real components of the bond-averaged harmonics are
+    independent Gaussians of variance 1 / (4 pi n), so (2l + 1) n Q_l^2 is chi-squared with
+    2l + 1 degrees of freedom: mean Q6 = 0.981 / sqrt(n), sd 0.194 / sqrt(n)."""
+    k = 2 * l + 1
+    n = np.asarray(n_bonds, dtype=float)
+    chi_mean = np.sqrt(2.0) * np.exp(gammaln((k + 1) / 2) - gammaln(k / 2))
+    mean = chi_mean / np.sqrt(k * n)
+    return mean, np.sqrt(1.0 / n - mean**2)
+
+
+# ---- contact pairs and plane-resolved pair distributions --------------------------------
+
 PLANES = {"xy": (0, 1, 2), "xz": (0, 2, 1), "yz": (1, 2, 0)}
+
+
+@dataclass
+class ContactAngles:
+    """Angles of contact pairs in a plane, folded into [0, 180) degrees. The standard
+    errors of share, sin2 and cos4 treat the pairs as independent (binomial for the share,
+    sd / sqrt(pairs) for the moments); the per-frame values (`frame`) give the error over
+    independent configurations (over_frames) or, block-averaged, over a run."""
+    edges: np.ndarray         # bin edges, degrees
+    counts: np.ndarray        # pairs per bin, all frames
+    pairs: int                # contact pairs counted (each pair once per frame and plane)
+    share: float              # the sector's share of the pairs over its isotropic share
+    share_se: float
+    sin2: tuple               # <sin 2 theta> and its SE: < 0 for compressional-axis pairs
+    cos4: tuple               # <cos 4 theta> and its SE: -1 for a lattice's diagonals
+    frame: dict               # "share", "sin2", "cos4": the value of each frame
+
+    def over_frames(self, name: str):
+        """(mean, standard error) of a measure over the frames, taken as independent."""
+        from .stats import mean_sem
+        values = self.frame[name][np.isfinite(self.frame[name])]
+        if len(values) < 2:
+            return float(values.mean()) if len(values) else np.nan, np.nan
+        return tuple(float(v) for v in mean_sem(values))
+
+    @property
+    def relative(self) -> np.ndarray:
+        """Counts per bin over the isotropic (mean) count."""
+        return self.counts / self.counts.mean()
+
+
+def contact_angles(frames, box, radius: float = R_COLLOID, plane="xy", shell=(1.9, 2.2),
+                   slab: float = 1.0, sector=(15.0, 75.0), nbins: int = 12) -> ContactAngles:
+    """Angular statistics of the contact pairs in a plane ('xy' flow, 'xz', 'yz', or a
+    sequence of planes pooled): pairs at separations shell[0] R to shell[1] R whose
+    component normal to the plane is below slab x R, their in-plane angle
+    theta = atan2(d2, d1) folded into [0, 180), histogrammed; the share of the pairs
+    within `sector` (degrees) over its isotropic share (1 when the contacts are isotropic,
+    in any plane), and the moments <sin 2 theta> and <cos 4 theta> (0 when isotropic).
+    frames: (frames, n, 3); box: one Cell/lengths or one per frame."""
+    planes = [plane] if isinstance(plane, str) else list(plane)
+    frames = np.asarray(frames, dtype=float)
+    iso = (sector[1] - sector[0]) / 180.0
+    thetas, frame = [], {"share": [], "sin2": [], "cos4": []}
+    for x, cell in zip(frames, cells(box, len(frames))):
+        _, _, d = pair_vectors(x, cell, shell[1] * radius)
+        d = d[np.linalg.norm(d, axis=1) >= shell[0] * radius]
+        theta = np.concatenate([
+            np.arctan2(d[keep, b], d[keep, a]) % np.pi
+            for a, b, c in (PLANES[p] for p in planes)
+            for keep in [np.abs(d[:, c]) < slab * radius]])
+        thetas.append(theta)
+        inside = (theta >= np.radians(sector[0])) & (theta < np.radians(sector[1]))
+        for name, values in (("share", inside / iso), ("sin2", np.sin(2 * theta)),
+                             ("cos4", np.cos(4 * theta))):
+            frame[name].append(values.mean() if len(theta) else np.nan)
+    theta = np.concatenate(thetas)
+    n = len(theta)
+    if n < 2:
+        raise ValueError("fewer than two contact pairs")
+    p = np.mean((theta >= np.radians(sector[0])) & (theta < np.radians(sector[1])))
+    edges = np.linspace(0.0, 180.0, nbins + 1)
+
+    def moment(values):
+        return float(values.mean()), float(values.std(ddof=1) / np.sqrt(n))
+    return ContactAngles(edges, np.histogram(np.degrees(theta), edges)[0].astype(float), n,
+                         float(p / iso), float(np.sqrt(p * (1 - p) / n) / iso),
+                         moment(np.sin(2 * theta)), moment(np.cos(4 * theta)),
+                         {k: np.array(v) for k, v in frame.items()})
 
 
 def plane_pair_distribution(frames, box, plane: str, half_thickness: float, r_max: float,
                             nbins: int):
     """Pair distribution g(d1, d2) in a plane ('xy' flow, 'xz' shear, 'yz' neutral):
-    separations of pairs whose third component is within +-half_thickness, binned on a
-    (nbins, nbins) grid over [-r_max, r_max]^2 and normalised by the ideal-gas count of
-    the slab. frames: (frames, n, 3) coordinates in an orthogonal periodic box (for a
-    sheared triclinic box pass coordinates already mapped to the Lees-Edwards frame).
-    Returns (bin centres, g)."""
-    box = np.asarray(box, dtype=float)
+    separations of pairs whose third component is within +-half_thickness (a slab of
+    about one diameter, half_thickness = R, around the plane through the reference
+    particle), binned on a (nbins, nbins) grid over [-r_max, r_max]^2 (a window of
+    2 r_max, e.g. 6 or 7 diameters) and normalised by the ideal-gas count of the slab, so
+    that g -> 1 far away. frames: (frames, n, 3); box: one Cell/lengths or one per frame
+    (a sheared box through its tilt; a window wider than the box counts the periodic
+    images). Returns (bin centres, g) with g[k1, k2] at (centres[k1], centres[k2])."""
     a, b, c = PLANES[plane]
     edges = np.linspace(-r_max, r_max, nbins + 1)
     counts = np.zeros((nbins, nbins))
     pairs_density = 0.0
-    for x in frames:
-        x = np.mod(np.asarray(x, dtype=float), box)
-        tree = cKDTree(x, boxsize=box)
-        pairs = tree.query_pairs(np.sqrt(2) * r_max + half_thickness, output_type="ndarray")
-        d = x[pairs[:, 0]] - x[pairs[:, 1]]
-        d -= box * np.round(d / box)
+    frames = np.asarray(frames, dtype=float)
+    for x, cell in zip(frames, cells(box, len(frames))):
+        _, _, d = pair_vectors(x, cell, np.sqrt(2 * r_max**2 + half_thickness**2))
         d = np.concatenate([d, -d])                 # both orderings of each pair
         keep = np.abs(d[:, c]) < half_thickness
-        h, _, _ = np.histogram2d(d[keep, a], d[keep, b], bins=[edges, edges])
-        counts += h
-        pairs_density += len(x) * (len(x) - 1) / np.prod(box)
-    cell = (edges[1] - edges[0]) ** 2 * 2 * half_thickness
+        counts += np.histogram2d(d[keep, a], d[keep, b], bins=[edges, edges])[0]
+        pairs_density += len(x) * (len(x) - 1) / cell.volume
+    cell_volume = (edges[1] - edges[0]) ** 2 * 2 * half_thickness
     centres = 0.5 * (edges[1:] + edges[:-1])
-    return centres, counts / (cell * pairs_density)
+    return centres, counts / (cell_volume * pairs_density)
+
+
+def shell_moment(centres, g, r_in: float, r_out: float) -> float:
+    """<sin 2 theta> of a plane pair distribution over the shell r_in <= r < r_out,
+    weighted by g (theta from the first axis of the plane). In the flow plane of
+    u_x = rate * y the compressional axis lies at 135 degrees: accumulation of pairs
+    there (depletion along the extensional 45 degrees) makes the moment negative."""
+    u, v = np.meshgrid(centres, centres, indexing="ij")
+    r2 = u**2 + v**2
+    keep = (r2 >= r_in**2) & (r2 < r_out**2)
+    weight = np.asarray(g, dtype=float)[keep]
+    if weight.sum() <= 0:
+        raise ValueError("no pairs in the shell")
+    return float(np.sum(weight * 2 * u[keep] * v[keep] / r2[keep]) / weight.sum())
+
+
+@dataclass
+class Disorder:
+    """How disordered configurations of colloids are (disorder): the measures that the
+    test of the suspension builder and doc/structure.md use."""
+    q6: np.ndarray               # global Q6 of each configuration
+    q6_ratio: np.ndarray         # Q6 over the independent-bond mean, per configuration
+    flow_plane: ContactAngles    # contacts in (x, y): the sector share
+    all_planes: ContactAngles    # contacts in (x, y), (x, z), (y, z) pooled: <cos 4 theta>
+    min_distance: float          # closest pair of all configurations
+    close_pairs: float           # pairs closer than 2R, per colloid
+
+    def __str__(self) -> str:
+        q = self.q6_ratio
+        sd = q.std(ddof=1) if len(q) > 1 else np.nan
+        share, cos4 = self.flow_plane, self.all_planes
+        return (f"Q6 / random {q.mean():.2f} +- {sd / np.sqrt(len(q)):.2f} (sd {sd:.2f},"
+                f" {len(q)} configurations); (x,y) contacts in 15-75 deg:"
+                f" {share.share:.3f} +- {share.share_se:.3f} of isotropic ({share.pairs} pairs;"
+                " over configurations %.3f +- %.3f); <cos 4 theta>, three planes:"
+                " %+.3f +- %.3f (pairs independent +- %.3f); closest pair %.3f; pairs inside"
+                " 2R per colloid %.2f" % (*share.over_frames("share"), *cos4.over_frames("cos4"),
+                                          cos4.cos4[1], self.min_distance, self.close_pairs))
+
+
+def disorder(frames, box, radius: float = R_COLLOID, bond_cut: float = 2.8) -> Disorder:
+    """Disorder measures of independent configurations (e.g. builds with different
+    seeds): the global Q6 (bonds within bond_cut x R, the first minimum of g(r)) over its
+    value for independent bonds, and the contact angles in the flow plane and in all
+    three planes (contact_angles), the closest pair and the pairs inside 2R."""
+    frames = np.asarray(frames, dtype=float)
+    boxes = cells(box, len(frames))
+    q6, ratio, closest, close = [], [], np.inf, 0
+    for x, cell in zip(frames, boxes):
+        _, _, d = pair_vectors(x, cell, bond_cut * radius)
+        q6.append(_steinhardt(d))
+        ratio.append(q6[-1] / bond_order_random(len(d))[0])
+        r = np.linalg.norm(d, axis=1)
+        closest = min(closest, r.min())
+        close += np.sum(r < 2 * radius)
+    return Disorder(np.array(q6), np.array(ratio), contact_angles(frames, boxes, radius),
+                    contact_angles(frames, boxes, radius, plane=("xy", "xz", "yz")),
+                    float(closest), close / frames.shape[0] / frames.shape[1])
+
+
+# ---- strings and their lattice ---------------------------------------------------------
+
+@dataclass
+class Strings:
+    """Chains of colloids linked along one axis (find_strings)."""
+    label: np.ndarray     # string index of each colloid, -1 outside strings
+    sizes: np.ndarray     # colloids in each string
+    centres: np.ndarray   # (strings, 2) mean transverse position, wrapped into the cell
+    fraction: float       # fraction of the colloids in strings
+    plane_cell: tuple     # (h, lo) of the transverse periodic cell (for psi6)
+
+
+def find_strings(x, box, radius: float = R_COLLOID, axis: int = 0, link: float = 1.2,
+                 offset: float = 0.5, min_size: int = 3) -> Strings:
+    """Strings along `axis` (x, the flow, by default): two colloids are linked when
+    their separation is below link x 2R and their offset transverse to the axis below
+    offset x R; a string is a connected set of at least min_size linked colloids. Its
+    centre is the mean transverse position of its members (unwrapped along the links)."""
+    cell = Cell.of(box)
+    plane_h, plane_lo = cell.transverse(axis)
+    others = [k for k in range(3) if k != axis]
+    x = np.asarray(x, dtype=float)
+    n = len(x)
+    i, j, d = pair_vectors(x, cell, link * 2 * radius)
+    linked = np.linalg.norm(d[:, others], axis=1) < offset * radius
+    i, j, d = i[linked], j[linked], d[linked]
+    graph = coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
+    _, comp = connected_components(graph, directed=False)
+    sizes = np.bincount(comp, minlength=comp.max() + 1)
+    strings = np.flatnonzero(sizes >= min_size)
+    label = np.full(n, -1)
+    label[np.isin(comp, strings)] = np.searchsorted(strings, comp[np.isin(comp, strings)])
+    # unwrap each string through its links (breadth first) and average its members
+    neighbours = [[] for _ in range(n)]
+    for a, b, v in zip(i, j, d):
+        neighbours[a].append((b, v))
+        neighbours[b].append((a, -v))
+    position = np.full((n, 3), np.nan)
+    for root in (np.flatnonzero(label == s)[0] for s in range(len(strings))):
+        position[root], queue = x[root], [root]
+        while queue:
+            a = queue.pop()
+            for b, v in neighbours[a]:
+                if np.isnan(position[b, 0]):
+                    position[b] = position[a] + v
+                    queue.append(b)
+    centres = np.array([position[label == s][:, others].mean(axis=0)
+                        for s in range(len(strings))]).reshape(-1, 2)
+    if len(centres):
+        frac = np.linalg.solve(plane_h, (centres - plane_lo).T).T
+        centres = plane_lo + (frac - np.floor(frac)) @ plane_h.T
+    return Strings(label, sizes[strings], centres, float(np.mean(label >= 0)),
+                   (plane_h, plane_lo))
+
+
+def hexatic_order(points, plane_cell, neighbours: int = 6):
+    """6-fold bond order of 2-D points in a periodic cell (h, lo), e.g. string centres
+    projected on (y, z): psi6_j = mean over the j's nearest neighbours of exp(6 i theta).
+    Returns (global |<psi6_j>|, local <|psi6_j|>): both 1 for a perfect hexagonal
+    lattice; for random points the global value is of order 1 / sqrt(points) and the
+    local one about 0.3-0.4."""
+    h, lo = plane_cell
+    points = np.asarray(points, dtype=float)
+    if len(points) < 2:
+        raise ValueError("psi6 needs at least two points")
+    spacing = np.sqrt(abs(np.linalg.det(h)) / len(points))
+    r = 2.0 * spacing
+    while True:
+        i, j, d = _pairs(points, h, lo, r)
+        src = np.concatenate([i, j])
+        vec = np.concatenate([d, -d])
+        if np.all(np.bincount(src, minlength=len(points)) >= neighbours):
+            break
+        r *= 1.5
+    dist = np.linalg.norm(vec, axis=1)
+    order = np.lexsort((dist, src))            # by point, nearest first
+    src, vec = src[order], vec[order]
+    start = np.searchsorted(src, np.arange(len(points)))
+    nearest = (start[:, None] + np.arange(neighbours)).ravel()
+    angle = np.arctan2(vec[nearest, 1], vec[nearest, 0]).reshape(len(points), neighbours)
+    psi = np.exp(6j * angle).mean(axis=1)
+    return float(abs(psi.mean())), float(np.abs(psi).mean())

@@ -1,0 +1,189 @@
+"""dpdrot.structure and the flow profiles on synthetic configurations with known answers:
+the Steinhardt Q6 of fcc and of random points, isotropic and anisotropic contact pairs,
+plane pair distributions, strings on a hexagonal lattice, and linear and banded velocity
+profiles; orthogonal and sheared (tilted) periodic boxes."""
+
+import itertools
+
+import numpy as np
+import pytest
+
+from dpdrot import read_dump_cells, shear_rate_profile, velocity_profile
+from dpdrot.params import R_COLLOID as R
+from dpdrot.structure import (Cell, bond_order, bond_order_random, contact_angles,
+                              find_strings, hexatic_order, pair_vectors,
+                              plane_pair_distribution, shell_moment)
+
+FCC_Q6 = 0.5745      # Steinhardt, Nelson & Ronchetti, PRB 28 (1983) 784
+
+
+def fcc(cells, a):
+    base = np.array([[0, 0, 0], [0.5, 0.5, 0], [0.5, 0, 0.5], [0, 0.5, 0.5]])
+    grid = np.array(list(itertools.product(range(cells), repeat=3)))
+    return ((grid[:, None, :] + base[None]).reshape(-1, 3)) * a
+
+
+def random_in(cell, n, rng):
+    """n uniform points in a (possibly tilted) cell."""
+    return np.asarray(cell.lo) + rng.uniform(size=(n, 3)) @ cell.h.T
+
+
+def test_pairs_match_brute_force_in_a_tilted_box_with_a_large_cutoff():
+    rng = np.random.default_rng(11)
+    cell = Cell((4.0, 5.0, 4.5), tilt=(1.7, -0.6, 0.9), lo=(-1.0, 2.0, 0.5))
+    x = random_in(cell, 12, rng)
+    r_max = 4.0                         # beyond half the box: several images of a pair
+    i, j, d = pair_vectors(x, cell, r_max)
+    found = sorted(np.round(np.linalg.norm(d, axis=1), 9))
+    brute = []
+    for a, b in itertools.combinations_with_replacement(range(len(x)), 2):
+        for n in itertools.product(range(-3, 4), repeat=3):
+            if a == b and n <= (0, 0, 0):
+                continue                # the pair with the image -n is the same pair
+            r = np.linalg.norm(x[b] + cell.h @ np.array(n) - x[a])
+            if r < r_max:
+                brute.append(round(r, 9))
+    assert found == sorted(brute)
+    # the vectors are those of real images: x_i + d is a lattice translate of x_j
+    s = np.linalg.solve(cell.h, (x[i] + d - x[j]).T)
+    assert np.allclose(s, np.round(s), atol=1e-9)
+
+
+def test_q6_of_fcc_in_orthogonal_and_tilted_boxes():
+    a = 2.0
+    x = fcc(4, a)
+    q, bonds = bond_order(x, [4 * a] * 3, 0.85 * a)
+    assert q == pytest.approx(FCC_Q6, abs=1e-4) and bonds == 6 * len(x)
+    # the same crystal is periodic in a box tilted by one lattice vector (a, 0, 0): the
+    # bonds across the tilted faces are found and Q6 is unchanged
+    q, bonds = bond_order(x, Cell((4 * a,) * 3, tilt=(a, 0.0, 0.0)), 0.85 * a)
+    assert q == pytest.approx(FCC_Q6, abs=1e-4) and bonds == 6 * len(x)
+
+
+def test_q6_of_random_points_is_the_independent_bond_value():
+    """Poisson points: Q6 sqrt(bonds) averages 0.981 with a spread of 0.194
+    (bond_order_random); measured over 60 configurations of 400 points."""
+    rng = np.random.default_rng(12)
+    box = np.array([10.0, 10.0, 10.0])
+    scaled, spread = [], []
+    for _ in range(60):
+        q, bonds = bond_order(rng.uniform(0, 10, size=(400, 3)), box, 2.0)
+        mean, sd = bond_order_random(bonds)
+        scaled.append(q / mean)
+        spread.append(sd / mean)
+    se = np.std(scaled, ddof=1) / np.sqrt(len(scaled))
+    assert abs(np.mean(scaled) - 1.0) < 3 * se, (np.mean(scaled), se)
+    assert np.std(scaled, ddof=1) == pytest.approx(np.mean(spread), rel=0.25)
+    assert bond_order_random(1000)[0] == pytest.approx(0.981 / np.sqrt(1000), rel=1e-3)
+
+
+def test_contact_pairs_of_random_points_are_isotropic():
+    rng = np.random.default_rng(13)
+    cell = Cell((12.0, 12.0, 12.0), tilt=(4.0, 0.0, 0.0))       # sheared box
+    frames = [random_in(cell, 600, rng) for _ in range(10)]
+    stats = contact_angles(frames, cell, plane=("xy", "xz", "yz"))
+    assert stats.pairs > 3000
+    assert abs(stats.share - 1) < 3 * stats.share_se
+    assert abs(stats.sin2[0]) < 3 * stats.sin2[1] and abs(stats.cos4[0]) < 3 * stats.cos4[1]
+    # a uniform histogram: chi-squared of 12 bins within its 99.9 % range (11 dof)
+    expected = stats.pairs / len(stats.counts)
+    assert np.sum((stats.counts - expected) ** 2 / expected) < 31.3
+    # an fcc lattice aligned with the box: in-plane contacts on its diagonals only
+    lattice = contact_angles([fcc(4, 2.9)], [4 * 2.9] * 3)
+    assert lattice.cos4[0] == pytest.approx(-1.0) and lattice.share == pytest.approx(1.5)
+
+
+def sheared_with_compressional_pairs(rng, n=500, pairs=120, cell=None):
+    """Random points in a sheared box, plus partners at contact (2.05 R) along the
+    compressional axis of u_x = rate * y (135 degrees in the flow plane)."""
+    x = random_in(cell, n, rng)
+    axis = np.array([-1.0, 1.0, 0.0]) / np.sqrt(2)
+    partners = x[:pairs] + 2.05 * R * axis + rng.normal(scale=0.05, size=(pairs, 3))
+    return np.concatenate([x, partners])
+
+
+def test_compressional_axis_pairs_give_a_negative_sin2theta():
+    rng = np.random.default_rng(14)
+    cell = Cell((14.0, 14.0, 14.0), tilt=(5.0, 0.0, 0.0))
+    frames = [sheared_with_compressional_pairs(rng, cell=cell) for _ in range(8)]
+    flow = contact_angles(frames, cell, plane="xy")
+    assert flow.sin2[0] < -3 * flow.sin2[1]
+    assert flow.share < 1 - 3 * flow.share_se          # the extensional quadrant depleted
+    for plane in ("xz", "yz"):                          # the pairs lie in the flow plane
+        other = contact_angles(frames, cell, plane=plane)
+        assert abs(other.sin2[0]) < 3 * other.sin2[1], plane
+    # the same sign from the first shell of g(x, y): measured -0.12 with the injected
+    # pairs, within +-0.02 of 0 for the random points alone (4 seeds); a window wider than
+    # half the box (periodic images, through the tilt) keeps g at 1 far away
+    c, g = plane_pair_distribution(frames, cell, "xy", R, 3 * 2 * R, 36)
+    assert shell_moment(c, g, 1.8 * R, 2.3 * R) < -0.06
+    far = np.hypot(*np.meshgrid(c, c, indexing="ij")) > 3 * R
+    assert g[far].mean() == pytest.approx(1.0, abs=0.03)
+    assert shell_moment(c, np.ones_like(g), 1.8 * R, 2.3 * R) == pytest.approx(0, abs=1e-12)
+
+
+def hexagonal_strings(rng, spacing=2.0, per_string=5, a=2.4, nrow=4, tilt=0.0, noise=0.03):
+    """Strings along x (per_string colloids at `spacing`) on a hexagonal (y, z) lattice of
+    side a, nrow x nrow strings: every colloid in a string, psi6 = 1 without noise."""
+    ly, lz = nrow * a, nrow * a * np.sqrt(3) / 2
+    cell = Cell((per_string * spacing, ly, lz), tilt=(tilt, 0.0, 0.0))
+    sites = [((i + 0.5 * (j % 2)) * a, j * a * np.sqrt(3) / 2)
+             for i in range(nrow) for j in range(nrow)]
+    x = np.array([(k * spacing, y, z) for y, z in sites for k in range(per_string)])
+    return x + rng.normal(scale=noise, size=x.shape), cell, len(sites)
+
+
+@pytest.mark.parametrize("tilt", [0.0, 3.1])
+def test_hexagonal_strings_along_x(tilt):
+    rng = np.random.default_rng(15)
+    x, cell, nstrings = hexagonal_strings(rng, tilt=tilt)
+    strings = find_strings(x, cell)
+    assert strings.fraction == 1.0 and len(strings.sizes) == nstrings
+    glob, local = hexatic_order(strings.centres, strings.plane_cell)
+    assert glob > 0.95 and local > 0.95
+    # the same colloids at random: few strings, and random centres far from hexagonal
+    y = random_in(cell, len(x), rng)
+    loose = find_strings(y, cell)
+    assert loose.fraction < 0.3
+    pts = random_in(Cell((1.0, 30.0, 30.0)), 200, rng)[:, 1:]
+    glob, local = hexatic_order(pts, (np.diag([30.0, 30.0]), np.zeros(2)))
+    assert glob < 0.15 and local < 0.6
+
+
+def test_velocity_profiles_linear_and_banded():
+    rng = np.random.default_rng(16)
+    L, rate, frames, n = 12.0, 0.05, 40, 4000
+    y = rng.uniform(0, L, size=(frames, n))
+    noise = rng.normal(scale=1.0, size=y.shape)          # thermal velocities, kT/m = 1
+    # linear (Lees-Edwards, u = rate * (y - L/2)): a constant local rate within errors
+    prof = velocity_profile(y, rate * (y - L / 2) + noise, L, 12)
+    _, r, r_se = shear_rate_profile(prof, window=3)
+    assert np.sum(((r - rate) / r_se) ** 2) < 32.9      # chi-squared, 12 points, 99.9 %
+    assert np.all(np.abs(prof.u - rate * (prof.y - L / 2)) < 4 * prof.se)
+    # banded: rate 3x in the bands y < 2 and y > 10 (continuous u), the core at 0.5x
+    def banded(y):
+        return np.where(y < 2, 3 * rate * (y - 2), 0) + np.where(y > 10, 3 * rate * (y - 10), 0) \
+            + 0.5 * rate * (np.clip(y, 2, 10) - 6)
+    prof = velocity_profile(y, banded(y) + noise, L, 24, nblocks=10)
+    c, r, r_se = shear_rate_profile(prof, window=3)
+    band, core = (c < 1.5) | (c > 10.5), (c > 2.5) & (c < 9.5)
+    for where, expected in ((band, 3 * rate), (core, 0.5 * rate)):
+        w = 1 / r_se[where] ** 2
+        mean, se = np.sum(w * r[where]) / w.sum(), 1 / np.sqrt(w.sum())
+        assert abs(mean - expected) < 3 * se, (mean, se, expected)
+    assert prof.counts.sum() == frames * n
+
+
+def test_dump_cells_of_a_tilted_box(tmp_path):
+    # LAMMPS writes the bounding box of a tilted cell: xlo_bound = xlo + min(0, xy, xz, xy+xz)
+    dump = tmp_path / "t.dump"
+    dump.write_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n"
+                    "ITEM: BOX BOUNDS xy xz yz pp pp pp\n-1.5 10.0 -1.5\n0.0 8.0 0.0\n0.0 9.0 0.0\n"
+                    "ITEM: ATOMS id x y z\n1 0 0 0\n"
+                    "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ATOMS\n1\n"
+                    "ITEM: BOX BOUNDS pp pp pp\n0.0 10.0\n0.0 8.0\n0.0 9.0\n"
+                    "ITEM: ATOMS id x y z\n1 0 0 0\n")
+    tilted, ortho = read_dump_cells(dump)
+    assert tilted.lengths == pytest.approx((10.0, 8.0, 9.0)) and tilted.lo == pytest.approx((0, 0, 0))
+    assert tilted.tilt == pytest.approx((-1.5, 0.0, 0.0))
+    assert ortho.tilt == (0.0, 0.0, 0.0) and ortho.volume == pytest.approx(720.0)
