@@ -184,6 +184,7 @@ def test_dump_cells_of_a_tilted_box(tmp_path):
                     "ITEM: BOX BOUNDS pp pp pp\n0.0 10.0\n0.0 8.0\n0.0 9.0\n"
                     "ITEM: ATOMS id x y z\n1 0 0 0\n")
     tilted, ortho = read_dump_cells(dump)
-    assert tilted.lengths == pytest.approx((10.0, 8.0, 9.0)) and tilted.lo == pytest.approx((0, 0, 0))
+    assert tilted.lengths == pytest.approx((10.0, 8.0, 9.0))
+    assert tilted.lo == pytest.approx((0, 0, 0))
     assert tilted.tilt == pytest.approx((-1.5, 0.0, 0.0))
     assert ortho.tilt == (0.0, 0.0, 0.0) and ortho.volume == pytest.approx(720.0)

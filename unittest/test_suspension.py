@@ -66,8 +66,9 @@ FCC_Q6 = 0.575
 def test_builder_start_is_disordered(build, tmp_path, phi, seeds):
     """Straight after the builder (L = 10, seeds 1..n): Q6 at its disordered value and far
     below fcc, the contact pairs isotropic, no deep overlap. The fcc-lattice builder this
-    replaced fails at phi = 0.4 (doc/structure.md): Q6 / random 2.5, <cos 4 theta> -0.15
-    (its lattice's diagonals), the 15-75 degree share 1.1."""
+    replaced fails (doc/structure.md): at phi = 0.4 Q6 / random 2.31 +- 0.19, the 15-75
+    degree share 1.175 +- 0.054, <cos 4 theta> -0.149 +- 0.024 (its lattice's diagonals);
+    at phi = 0.64 <cos 4 theta> -0.055 +- 0.016."""
     frames, boxes = [], []
     for seed in range(1, seeds + 1):
         run_deck(suspension(L=10.0, phi=phi, build_seed=seed) + COLLOID_SNAPSHOT,

@@ -70,12 +70,13 @@ class Cell:
 
 
 def cells(box, nframes: int) -> list:
-    """One Cell per frame from a Cell, a box-lengths array, or a list of either."""
-    if isinstance(box, (list, tuple)) and len(box) and not np.isscalar(box[0]):
-        if len(box) != nframes:
-            raise ValueError(f"{len(box)} boxes for {nframes} frames")
-        return [Cell.of(b) for b in box]
-    return [Cell.of(box)] * nframes
+    """One Cell per frame from a Cell, the three lengths of an orthogonal box, or one of
+    either per frame (e.g. readers.read_dump_cells of a Lees-Edwards run)."""
+    if isinstance(box, Cell) or all(np.isscalar(v) for v in box):
+        return [Cell.of(box)] * nframes
+    if len(box) != nframes:
+        raise ValueError(f"{len(box)} boxes for {nframes} frames")
+    return [Cell.of(b) for b in box]
 
 
 def _images(x, h, lo, r_max: float):
@@ -117,8 +118,9 @@ def _pairs(x, h, lo, r_max: float):
 
 def pair_vectors(x, box, r_max: float):
     """Pairs of one configuration x (n, 3) within r_max in a periodic box (a Cell or the
-    lengths of an orthogonal box): (i, j, d) with d = x_j - x_i of the nearest image,
-    each pair once."""
+    lengths of an orthogonal box), each once: (i, j, d) with d = (image of x_j) - x_i for
+    every image within r_max (only the nearest when r_max is below half the box's
+    narrowest width; a particle's own images when r_max exceeds it)."""
     cell = Cell.of(box)
     return _pairs(x, cell.h, np.asarray(cell.lo, dtype=float), r_max)
 
@@ -349,8 +351,9 @@ class Disorder:
         sd = q.std(ddof=1) if len(q) > 1 else np.nan
         share, cos4 = self.flow_plane, self.all_planes
         return (f"Q6 / random {q.mean():.2f} +- {sd / np.sqrt(len(q)):.2f} (sd {sd:.2f},"
-                f" {len(q)} configurations); (x,y) contacts in 15-75 deg:"
-                f" {share.share:.3f} +- {share.share_se:.3f} of isotropic ({share.pairs} pairs;"
+                f" {len(q)} configurations; largest Q6 {self.q6.max():.3f}); (x,y) contacts"
+                f" in 15-75 deg: {share.share:.3f} +- {share.share_se:.3f} of isotropic"
+                f" ({share.pairs} pairs;"
                 " over configurations %.3f +- %.3f); <cos 4 theta>, three planes:"
                 " %+.3f +- %.3f (pairs independent +- %.3f); closest pair %.3f; pairs inside"
                 " 2R per colloid %.2f" % (*share.over_frames("share"), *cos4.over_frames("cos4"),
@@ -409,7 +412,7 @@ def find_strings(x, box, radius: float = R_COLLOID, axis: int = 0, link: float =
     strings = np.flatnonzero(sizes >= min_size)
     label = np.full(n, -1)
     label[np.isin(comp, strings)] = np.searchsorted(strings, comp[np.isin(comp, strings)])
-    # unwrap each string through its links (breadth first) and average its members
+    # unwrap each string along its links and average its members
     neighbours = [[] for _ in range(n)]
     for a, b, v in zip(i, j, d):
         neighbours[a].append((b, v))
