@@ -2,6 +2,7 @@
 """Figure 4's recorded studies, one LAMMPS process per case of in.fig04, resumable.
 
   /usr/bin/python3 examples/fig04-viscosity/study.py PLAN [workers] [out_dir]
+  (workers 0: no runs, only the analysis of the cases finished so far)
 
 PLAN
   readings   : the readings of "DPD without the angular terms" against the rotational
@@ -14,10 +15,12 @@ skipped when it has finished there with the same variables, so an interrupted st
 resumes; the cases run in the plan's order of priority. Run lengths come
 from the stress-fluctuation estimate of the relative error of a Lees-Edwards viscosity,
 eps^2 = 2 kT / (eta V T gdot^2), with eta guessed from Bicerano's law, for the target
-error of each case. Then analyze.py runs on the cases that have finished."""
+error of each case. Then analyze.py runs on every case of out_dir that has finished (those
+of earlier, interrupted invocations included)."""
 
 from __future__ import annotations
 
+import math
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -33,7 +36,7 @@ from dpdrot.rheology import bicerano  # noqa: E402
 from dpdrot.runner import run_resumable  # noqa: E402
 
 DT = value("dt_production")
-D0 = KT / (6 * 3.141592653589793 * ETA_S * R_COLLOID)
+D0 = KT / (6 * math.pi * ETA_S * R_COLLOID)
 # Pe per volume fraction: the lowest Pe at which a case reaches its error in affordable time
 # (Figure 4's full mode)
 PE = {0.0: 5, 0.05: 5, 0.1: 2, 0.2: 2, 0.3: 1, 0.4: 1, 0.5: 0.5, 0.6: 0.5}
@@ -95,17 +98,16 @@ def main(plan_name="readings", workers="2", out_dir=None):
     cases = plan(plan_name)
     for c in cases:
         print(f"  {tag(c)}: {c['time']} time units after {c['equil']}")
-    done = []
-    with ThreadPoolExecutor(int(workers)) as pool:
-        jobs = [pool.submit(run_case, out, c) for c in cases]
-        for job in jobs:
-            try:
-                done.append(job.result())
-            except Exception as err:     # a failed case is reported, the others go on
-                print(f"study: a case failed: {err}")
-    # the cases' lines, with each stress file's folder, for analyze.py
+    if int(workers) > 0:
+        with ThreadPoolExecutor(int(workers)) as pool:
+            for job in [pool.submit(run_case, out, c) for c in cases]:
+                try:
+                    job.result()
+                except Exception as err:     # a failed case is reported, the others go on
+                    print(f"study: a case failed: {err}")
+    # the lines of every finished case, each stress file with its folder, for analyze.py
     lines = []
-    for path in done:
+    for path in sorted(p.parent for p in out.glob("*/done")):
         for line in (path / "cases.txt").read_text().splitlines():
             words = line.split()
             lines.append(" ".join(words[:-1] + [f"{path.name}/{words[-1]}"]))
