@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from dpdrot import (block_average, centre_fit, diffusion_coefficient, local_shear_rate,
+from dpdrot import (block_average, centre_fit, correlated_mean, diffusion_coefficient, local_shear_rate,
                     msd_multi_origin, parse_thermo, rdf, rpf_shear_stress, rpf_viscosity)
 
 
@@ -25,6 +25,28 @@ def test_block_average_of_correlated_series():
     expected = np.sqrt((1 + c) / (1 - c) / n)
     assert np.mean(sems) == pytest.approx(expected, rel=0.15)
     assert np.std(means) == pytest.approx(expected, rel=0.3)
+
+
+def test_correlated_mean_finds_the_correlation_time():
+    # AR(1) series (c = 0.95, tau_int = (1 + c) / (2 (1 - c)) = 19.5 samples) of 4000
+    # points: the estimated error matches the known one and the spread of the means
+    # over 60 series; white noise gives sd / sqrt(n)
+    rng = np.random.default_rng(3)
+    c, n, reps = 0.95, 4000, 60
+    from scipy.signal import lfilter
+    sems, means, samples = [], [], []
+    for _ in range(reps):
+        x = lfilter([np.sqrt(1 - c * c)], [1, -c], rng.normal(size=n + 500))[500:]
+        s = correlated_mean(x)
+        sems.append(s.sem)
+        means.append(s.mean)
+        samples.append(s.nblocks)
+    expected = np.sqrt((1 + c) / (1 - c) / n)
+    assert np.mean(sems) == pytest.approx(expected, rel=0.12)
+    assert np.std(means, ddof=1) == pytest.approx(expected, rel=0.3)
+    assert np.mean(samples) == pytest.approx(n / (2 * 19.5), rel=0.2)
+    white = correlated_mean(rng.normal(size=n))
+    assert white.sem == pytest.approx(1 / np.sqrt(n), rel=0.1)
 
 
 def test_diffusion_of_random_walk():

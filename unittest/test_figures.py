@@ -26,10 +26,11 @@ def test_fig03_colloid_rdf(build, tmp_path):
         near = (x > 1.8) & (x < 2.6)
         peaks.append(g[near].max())
         # dispersed, not aggregated: the contact peak stays within a factor of the
-        # hard-sphere value. Measured in the quick run 2.02, 0.94, 0.79 of it at phi 0.1,
-        # 0.3, 0.5 (a weak solvent-mediated attraction raises it at low phi, a soft wall
-        # lowers it at high phi; doc/calibration.md), with standard errors from 5 blocks of
-        # frames of 7, 3 and 2 %: the window is those values +- 4 SE, rounded out
+        # hard-sphere value. Measured in the quick run (production step, 40 time units
+        # from the disordered start) 1.47, 0.91, 0.78 of it at phi 0.1, 0.3, 0.5 (earlier
+        # mvv runs of 4 time units: 2.02, 0.94, 0.79; a soft wall lowers it at high phi,
+        # doc/calibration.md); the phi = 0.1 peak of 10 colloid pairs per frame is noisy
+        # (7 % per 5 blocks of frames): the window holds every value measured
         ratio = g[near].max() / carnahan_starling_contact(phi)
         assert 0.7 < ratio < 2.7, (phi, ratio, out)
         # beyond the first shells the structure decays towards the ideal gas; measured

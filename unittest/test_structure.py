@@ -8,11 +8,13 @@ import itertools
 import numpy as np
 import pytest
 
-from dpdrot import read_dump_cells, shear_rate_profile, velocity_profile
+from dpdrot import (chunk_profile, lees_edwards_banding, read_dump_cells, shear_rate_profile,
+                    velocity_profile)
 from dpdrot.params import R_COLLOID as R
 from dpdrot.structure import (Cell, bond_order, bond_order_random, contact_angles,
                               find_strings, hexatic_order, pair_vectors,
-                              plane_pair_distribution, shell_moment)
+                              plane_pair_distribution, sector_pair_density,
+                              shell_moment)
 
 FCC_Q6 = 0.5745      # Steinhardt, Nelson & Ronchetti, PRB 28 (1983) 784
 
@@ -47,6 +49,20 @@ def test_pairs_match_brute_force_in_a_tilted_box_with_a_large_cutoff():
     # the vectors are those of real images: x_i + d is a lattice translate of x_j
     s = np.linalg.solve(cell.h, (x[i] + d - x[j]).T)
     assert np.allclose(s, np.round(s), atol=1e-9)
+
+
+def test_rdf_in_a_tilted_cell_matches_the_orthogonal_one():
+    """The same points, once in an orthogonal box and once in a sheared cell made of the
+    same lattice of images (the tilt a whole box length): identical g(r)."""
+    from dpdrot.structure import rdf
+    rng = np.random.default_rng(31)
+    box = (9.0, 8.0, 10.0)
+    frames = [rng.uniform(size=(300, 3)) * box for _ in range(3)]
+    r, g = rdf(frames, box, 3.9, 30)
+    r2, g2 = rdf(frames, Cell(box, tilt=(9.0, 0.0, 0.0)), 3.9, 30)
+    assert np.allclose(r, r2) and np.allclose(g, g2)
+    with pytest.raises(ValueError):
+        rdf(frames, Cell(box), 3.9, 30, frames_b=frames)
 
 
 def test_q6_of_fcc_in_orthogonal_and_tilted_boxes():
@@ -122,6 +138,36 @@ def test_compressional_axis_pairs_give_a_negative_sin2theta():
     assert shell_moment(c, np.ones_like(g), 1.8 * R, 2.3 * R) == pytest.approx(0, abs=1e-12)
 
 
+def test_sector_pair_density_is_one_for_random_points_and_sees_the_compressional_pairs():
+    """Poisson points: g = 1 in every sector and plane within its counting error (the
+    normalisation is exact); the injected compressional-axis pairs raise g in (90, 180)
+    of the flow plane and leave (0, 90) at the random value."""
+    rng = np.random.default_rng(21)
+    cell = Cell((14.0, 14.0, 14.0), tilt=(4.0, 0.0, 0.0))
+    n = 400
+    frames = [random_in(cell, n, rng) for _ in range(40)]
+    for plane in ("xy", "xz", "yz"):
+        for sector in ((0.0, 90.0), (90.0, 180.0), (0.0, 180.0)):
+            g = sector_pair_density(frames, cell, plane=plane, sector=sector)
+            # counting error of one frame's mean: 1 / sqrt(ideal count)
+            expected = (n * (n - 1) / cell.volume * (sector[1] - sector[0]) / 360
+                        * 2 * np.pi * R**3 * (2.5**2 - 1.8**2))
+            se = 1 / np.sqrt(expected * len(frames))
+            assert abs(g.mean() - 1) < 4 * se, (plane, sector, g.mean(), se)
+    # 500 random points and 120 partners at 2.05 R along 135 degrees: the quadrant's
+    # ideal count is (620 * 619 / V) / 4 * 2 pi R^3 (2.5^2 - 1.8^2), and g there exceeds 1
+    # by the injected pairs over it
+    frames = [sheared_with_compressional_pairs(rng, cell=cell) for _ in range(20)]
+    ideal = 620 * 619 / cell.volume / 4 * 2 * np.pi * R**3 * (2.5**2 - 1.8**2)
+    comp = sector_pair_density(frames, cell, sector=(90.0, 180.0))
+    ext = sector_pair_density(frames, cell, sector=(0.0, 90.0))
+    se = 1 / np.sqrt(ideal * len(frames))
+    assert abs(comp.mean() - (1 + 120 / ideal)) < 4 * se, (comp.mean(), 1 + 120 / ideal)
+    assert abs(ext.mean() - 1) < 4 * se, ext.mean()
+    with pytest.raises(ValueError):
+        sector_pair_density(frames, cell, shell=(0.5, 2.0))
+
+
 def hexagonal_strings(rng, spacing=2.0, per_string=5, a=2.4, nrow=4, tilt=0.0, noise=0.03):
     """Strings along x (per_string colloids at `spacing`) on a hexagonal (y, z) lattice of
     side a, nrow x nrow strings: every colloid in a string, psi6 = 1 without noise."""
@@ -172,6 +218,45 @@ def test_velocity_profiles_linear_and_banded():
         mean, se = np.sum(w * r[where]) / w.sum(), 1 / np.sqrt(w.sum())
         assert abs(mean - expected) < 3 * se, (mean, se, expected)
     assert prof.counts.sum() == frames * n
+
+
+def test_lees_edwards_banding_linear_and_banded():
+    """Block profiles as fix ave/chunk writes them (24 bins, 20 blocks), with the noise a
+    Lees-Edwards cell has: independent noise per bin plus a random lowest velocity mode
+    (amplitude 0.03 per block, the thermal mode that spans all bins). A linear profile
+    passes Hotelling's test of its Fourier modes (false alarms at the 1e-3 level in about
+    1 of 1000 draws: 200 draws here give at most a few) and has band / core 1 within
+    error; a banded one (rate 2.5 gdot within 2 of the periodic boundary, 0.25 gdot in the
+    core, the same jump gdot L across the cell) fails it and gives band / core = 10."""
+    rng = np.random.default_rng(23)
+    L, rate, nbins, nblocks = 12.0, 0.05, 24, 20
+    y = (np.arange(nbins) + 0.5) * L / nbins
+
+    def measured(u):
+        mode = rng.normal(scale=0.03, size=(nblocks, 1)) * np.sin(2 * np.pi * y / L
+                                                                  + rng.uniform(0, 6.3))
+        return u + mode + rng.normal(scale=0.01, size=(nblocks, nbins))
+    alarms = 0
+    for _ in range(200):
+        linear = lees_edwards_banding(y, measured(rate * (y - L / 2)), L, rate * L, edge=2.0)
+        alarms += linear.p_linear < 1e-3
+    assert alarms <= 3
+    assert abs(linear.rate[0] - rate) < 4 * linear.rate[1]
+    assert abs(linear.ratio[0] - 1) < 4 * linear.ratio[1], linear
+    band, core = 2.5 * rate, 0.25 * rate
+    u = np.where(y < 2, band * (y - 2), 0) + np.where(y > 10, band * (y - 10), 0) \
+        + core * (np.clip(y, 2, 10) - 6)
+    assert band * 4 + core * 8 == pytest.approx(rate * L)
+    banded = lees_edwards_banding(y, measured(u), L, rate * L, edge=2.0)
+    assert banded.p_linear < 1e-6
+    assert abs(banded.band[0] - band) < 4 * banded.band[1]
+    assert abs(banded.core[0] - core) < 4 * banded.core[1]
+    assert abs(banded.ratio[0] - 10) < 4 * banded.ratio[1] and banded.ratio[0] > 5
+    with pytest.raises(ValueError):
+        lees_edwards_banding(y, measured(u), L, rate * L, edge=0.1)
+    # the block profiles' mean and error for plotting
+    prof = chunk_profile(y, measured(u), np.full((nblocks, nbins), 500.0))
+    assert np.all(np.abs(prof.u - u) < 5 * prof.se)
 
 
 def test_dump_cells_of_a_tilted_box(tmp_path):

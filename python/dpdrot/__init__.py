@@ -12,9 +12,10 @@ from .runner import Build, LammpsError, run_deck  # noqa: F401
 from .readers import (loop_times, parse_thermo, read_ave_chunk, read_ave_time,  # noqa: F401
                       read_csv, read_dump_box, read_dump_cells, read_dump_frames,
                       read_last_dump, read_pair_table)
-from .stats import (BlockStats, block_average, diffusion_coefficient, mean_sem,  # noqa: F401
+from .stats import (BlockStats, block_average, correlated_mean, diffusion_coefficient, mean_sem,  # noqa: F401
                     msd_multi_origin, ratio_error)
 from .structure import rdf  # noqa: F401
-from .flow import (Profile, RPFFit, centre_fit, local_shear_rate, rpf_shear_stress,  # noqa: F401
-                   rpf_viscosity, shear_rate_profile, velocity_profile)
+from .flow import (Banding, Profile, RPFFit, centre_fit, chunk_profile,  # noqa: F401
+                   lees_edwards_banding, local_shear_rate, rpf_shear_stress, rpf_viscosity,
+                   shear_rate_profile, velocity_profile)
 from .rheology import lees_edwards_viscosity  # noqa: F401

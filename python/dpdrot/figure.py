@@ -54,9 +54,10 @@ class Figure:
             text += ")"
         self.say(text)
 
-    def axes(self, ncols: int = 1, figsize=(5, 4), suptitle=None, **subplots):
-        """The figure's axes (one row of ncols); further keywords go to plt.subplots."""
-        self.fig, ax = plt.subplots(1, ncols, figsize=figsize, **subplots)
+    def axes(self, ncols: int = 1, figsize=(5, 4), suptitle=None, nrows: int = 1, **subplots):
+        """The figure's axes (nrows x ncols, one row by default); further keywords go to
+        plt.subplots."""
+        self.fig, ax = plt.subplots(nrows, ncols, figsize=figsize, **subplots)
         if suptitle:
             self.fig.suptitle(suptitle)
         return ax
@@ -67,13 +68,25 @@ class Figure:
         self.fig.tight_layout()
         self.fig.savefig(self.png, dpi=120)
         plt.close(self.fig)
-        fmt = fmt or [".10g"] * len(columns)
-        with open(self.csv, "w") as fh:
-            fh.write(",".join(columns) + "\n")
-            for row in rows:
-                if len(row) != len(columns):
-                    raise ValueError(f"{self.name}: a row of {len(row)} values for "
-                                     f"{len(columns)} columns")
-                fh.write(",".join(v if isinstance(v, str) else f"{v:{f}}"
-                                  for v, f in zip(row, fmt)) + "\n")
+        write_csv(self.csv, columns, rows, fmt)
         self.say(f"wrote {self.png} and {self.csv}")
+
+    def table(self, suffix: str, columns, rows, fmt=None):
+        """A second CSV of the figure, NAME_SUFFIX.csv (e.g. the numbers its images give)."""
+        path = self.run / f"{self.name}_{suffix}.csv"
+        write_csv(path, columns, rows, fmt)
+        self.say(f"wrote {path}")
+        return path
+
+
+def write_csv(path, columns, rows, fmt=None):
+    """A header of column names, one row per point; fmt, if given, one format per column
+    (e.g. ".5f"), else repr-like %g; strings are written as they are."""
+    fmt = fmt or [".10g"] * len(columns)
+    with open(path, "w") as fh:
+        fh.write(",".join(columns) + "\n")
+        for row in rows:
+            if len(row) != len(columns):
+                raise ValueError(f"{path}: a row of {len(row)} values for {len(columns)} columns")
+            fh.write(",".join(v if isinstance(v, str) else f"{v:{f}}"
+                              for v, f in zip(row, fmt)) + "\n")

@@ -103,20 +103,105 @@ def velocity_profile(y, u, height: float, nbins: int, ylo: float = 0.0,
                    block_means.std(axis=0, ddof=1) / np.sqrt(nblocks), counts.sum(axis=0))
 
 
+def chunk_profile(y, u, counts) -> Profile:
+    """Profile from the block outputs of `fix ave/chunk` (e.g. vx in bins of y): y the
+    bin centres (bins,), u and counts per output block (blocks, bins). The mean weights
+    each block by its counts; the standard error comes from the spread of the blocks
+    (each output block one sample; blocks longer than the flow's correlation time)."""
+    u = np.atleast_2d(np.asarray(u, dtype=float))
+    counts = np.atleast_2d(np.asarray(counts, dtype=float))
+    if len(u) < 2:
+        raise ValueError("a standard error needs at least two blocks")
+    total = counts.sum(axis=0)
+    return Profile(np.asarray(y, dtype=float), (u * counts).sum(axis=0) / total,
+                   u.std(axis=0, ddof=1) / np.sqrt(len(u)), total)
+
+
+def _line_fit(y, u, se):
+    """Weighted least-squares line u = a + b y (weights 1 / se^2): (b, se of b, a, chi^2)."""
+    w = 1.0 / np.asarray(se, dtype=float) ** 2
+    ym = np.sum(w * y) / w.sum()
+    sxx = np.sum(w * (y - ym) ** 2)
+    b = np.sum(w * (y - ym) * u) / sxx
+    a = np.sum(w * u) / w.sum() - b * ym
+    return b, 1.0 / np.sqrt(sxx), a, float(np.sum(w * (u - a - b * y) ** 2))
+
+
 def shear_rate_profile(profile: Profile, window: int = 3):
     """Local shear rate du/dy with its standard error: a straight line fitted by weighted
     least squares (weights 1 / se^2) to the `window` bins around each bin (fewer at the
     ends of the profile, which is not wrapped). Returns (y, rate, rate_se)."""
     if window < 2:
         raise ValueError("a slope needs a window of at least two bins")
-    y, u, w = profile.y, profile.u, 1.0 / profile.se**2
+    y, u, se = profile.y, profile.u, profile.se
     rate, rate_se = np.empty(len(y)), np.empty(len(y))
     half = window // 2
     for k in range(len(y)):
         lo = max(0, min(k - half, len(y) - window))
         s = slice(lo, lo + window)
-        ym = np.sum(w[s] * y[s]) / w[s].sum()
-        sxx = np.sum(w[s] * (y[s] - ym) ** 2)
-        rate[k] = np.sum(w[s] * (y[s] - ym) * u[s]) / sxx
-        rate_se[k] = 1.0 / np.sqrt(sxx)
+        rate[k], rate_se[k], _, _ = _line_fit(y[s], u[s], se[s])
     return y, rate, rate_se
+
+
+@dataclass
+class Banding:
+    """A Lees-Edwards Couette profile against the imposed straight line, and its shear
+    bands (lees_edwards_banding). Every value is (mean, standard error) over the output
+    blocks; rates in the profile's units (du/dy)."""
+    rate: tuple          # slope of one line through the whole profile
+    modes: np.ndarray    # (2 x modes, 2): amplitude and SE of sin, cos (2 pi k y / height)
+                         #   of u minus the imposed line, k = 1.. modes
+    p_linear: float      # probability of modes at least this large if u is the line
+    band: tuple          # rate of the bins within `edge` of the cell's boundary, joined
+    core: tuple          #   across it; rate of the others
+    ratio: tuple         # band / core
+
+
+def _slope(y, u):
+    """Least-squares slope of u (..., bins) against y (bins,)."""
+    yc = y - y.mean()
+    return (u * yc).sum(axis=-1) / (yc * yc).sum()
+
+
+def lees_edwards_banding(y, u, height: float, jump: float, edge: float, ylo: float = 0.0,
+                         modes: int = 2) -> Banding:
+    """Linearity and banding of a Lees-Edwards Couette profile u_x(y) over [ylo, ylo +
+    height) from its output blocks: y the bin centres (bins,), u (blocks, bins), blocks
+    longer than the slowest velocity mode's relaxation time (height^2 / (4 pi^2 nu)).
+    The periodic part of u, u minus the imposed line (jump / height) (y - ylo) and its mean,
+    is projected on the lowest Fourier modes of the cell; their amplitudes' block
+    covariance gives Hotelling's test of linearity (the bins are not independent: the
+    thermal velocity modes of the cell span them all, so a chi^2 over bins would be
+    wrong). The band is the bins within `edge` of either face, the upper ones moved below
+    ylo as the boundary's image (u - jump); the core the others; each rate is a
+    least-squares slope per block."""
+    from scipy.stats import f as f_dist
+    y = np.asarray(y, dtype=float)
+    u = np.atleast_2d(np.asarray(u, dtype=float))
+    nblocks = len(u)
+    if nblocks < 2 * modes + 2:
+        raise ValueError(f"{nblocks} blocks cannot test {2 * modes} Fourier modes")
+    lower, upper = y - ylo < edge, ylo + height - y < edge
+    core = ~(lower | upper)
+    if lower.sum() + upper.sum() < 2 or core.sum() < 2:
+        raise ValueError(f"edge {edge} leaves fewer than two bins in the band or the core")
+
+    def stats(values):
+        return float(values.mean()), float(values.std(ddof=1) / np.sqrt(len(values)))
+    periodic = u - jump / height * (y - ylo)
+    periodic -= periodic.mean(axis=1, keepdims=True)
+    phase = 2 * np.pi * (y - ylo) / height
+    basis = np.array([f(k * phase) for k in range(1, modes + 1) for f in (np.sin, np.cos)])
+    amp = 2 * periodic @ basis.T / len(y)                    # (blocks, 2 modes)
+    mean = amp.mean(axis=0)
+    cov = np.cov(amp, rowvar=False) / nblocks
+    t2 = float(mean @ np.linalg.solve(cov, mean))
+    q = 2 * modes
+    p_linear = float(f_dist.sf(t2 * (nblocks - q) / (q * (nblocks - 1)), q, nblocks - q))
+    yb = np.concatenate([y[lower], y[upper] - height])
+    band = stats(_slope(yb, np.concatenate([u[:, lower], u[:, upper] - jump], axis=1)))
+    core_rate = stats(_slope(y[core], u[:, core]))
+    ratio = band[0] / core_rate[0]
+    ratio_se = abs(ratio) * np.hypot(band[1] / band[0], core_rate[1] / core_rate[0])
+    return Banding(stats(_slope(y, u)), np.column_stack([mean, np.sqrt(np.diag(cov))]),
+                   p_linear, band, core_rate, (float(ratio), float(ratio_se)))

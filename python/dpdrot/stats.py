@@ -29,6 +29,33 @@ def block_average(series, nblocks: int = 20) -> BlockStats:
     return BlockStats(float(blocks.mean()), float(blocks.std(ddof=1) / np.sqrt(nblocks)), nblocks)
 
 
+def correlated_mean(series, window: float = 5.0) -> BlockStats:
+    """Mean of a correlated series and its standard error sd x sqrt(2 tau / N) from the
+    integrated autocorrelation time tau = 1/2 + sum_k rho_k (in samples), summed up to
+    Sokal's self-consistent window, the smallest M >= window x tau(M). For series whose
+    correlation time is not known in advance (e.g. a structure that relaxes by diffusion at
+    low Pe and by strain at high Pe). nblocks is the number of independent samples,
+    N / (2 tau): below about 10 the error itself is uncertain by 1 / sqrt(2 nblocks) or
+    more, and below about 5 it is likely an underestimate (tau not resolved)."""
+    x = np.asarray(series, dtype=float).ravel()
+    n = x.size
+    if n < 4:
+        raise ValueError(f"series of {n} points is too short for a correlation time")
+    d = x - x.mean()
+    f = np.fft.rfft(d, 2 * n)
+    acf = np.fft.irfft(f * np.conj(f))[:n] / np.arange(n, 0, -1)
+    if acf[0] == 0:
+        return BlockStats(float(x.mean()), 0.0, n)
+    rho = acf / acf[0]
+    tau = 0.5 + np.cumsum(rho[1:])
+    m = np.arange(1, n)
+    stop = np.flatnonzero(m >= window * tau)
+    tau_int = max(float(tau[stop[0]] if len(stop) else tau[-1]), 0.5)
+    sd = x.std(ddof=1)
+    return BlockStats(float(x.mean()), float(sd * np.sqrt(2 * tau_int / n)),
+                      int(n / (2 * tau_int)))
+
+
 def mean_sem(samples, axis=None):
     """(mean, standard error of the mean) of independent samples (along axis, or of all)."""
     x = np.asarray(samples, dtype=float)

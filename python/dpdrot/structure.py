@@ -128,8 +128,20 @@ def pair_vectors(x, box, r_max: float):
 def rdf(frames_a, box, r_max: float, nbins: int, frames_b=None):
     """g(r) between sets a and b (b = a if None), averaged over frames.
 
-    frames_a, frames_b: (frames, n, 3) wrapped coordinates in [0, L); box: (3,) lengths.
+    frames_a, frames_b: (frames, n, 3) wrapped coordinates in [0, L); box: (3,) lengths,
+    or a Cell or one Cell per frame (e.g. a sheared box; then b = a, any r_max).
     Returns bin centres and g normalised by the ideal-gas count of b around each a."""
+    if isinstance(box, Cell) or not all(np.isscalar(v) for v in box):
+        if frames_b is not None:
+            raise ValueError("g(r) in a Cell is between the particles of one set")
+        edges = np.linspace(0.0, r_max, nbins + 1)
+        counts, norm = np.zeros(nbins), 0.0
+        for x, cell in zip(frames_a, cells(box, len(frames_a))):
+            _, _, d = pair_vectors(x, cell, r_max)
+            counts += 2 * np.histogram(np.linalg.norm(d, axis=1), edges)[0]
+            norm += len(x) * (len(x) - 1) / cell.volume
+        shell = 4.0 / 3.0 * np.pi * np.diff(edges**3)
+        return 0.5 * (edges[1:] + edges[:-1]), counts / (shell * norm)
     box = np.asarray(box, dtype=float)
     if r_max > 0.5 * box.min():
         raise ValueError("r_max must not exceed half the smallest box length")
@@ -293,6 +305,33 @@ def contact_angles(frames, box, radius: float = R_COLLOID, plane="xy", shell=(1.
                          float(p / iso), float(np.sqrt(p * (1 - p) / n) / iso),
                          moment(np.sin(2 * theta)), moment(np.cos(4 * theta)),
                          {k: np.array(v) for k, v in frame.items()})
+
+
+def sector_pair_density(frames, box, radius: float = R_COLLOID, plane: str = "xy",
+                        shell=(1.8, 2.5), sector=(0.0, 180.0), slab: float = 1.0):
+    """g averaged over a sector of the first shell in a plane, one value per frame: the
+    pairs at separations shell[0] R to shell[1] R whose component normal to the plane is
+    below slab x R (slab <= shell[0]) and whose in-plane angle, folded into [0, 180),
+    lies in `sector` (degrees), over their ideal-gas count
+    N (N - 1) / V x (sector width / 360) x 2 pi slab R^2 (shell[1]^2 - shell[0]^2)
+    (the slab cuts the spherical shell into a flat annulus's volume exactly). In the flow
+    plane the compressional quadrant is (90, 180), the extensional (0, 90); the whole
+    ring (0, 180) gives the plane's mean contact value. Returns an array (frames,)."""
+    if slab > shell[0]:
+        raise ValueError("the slab must not exceed the inner radius of the shell")
+    a, b, c = PLANES[plane]
+    width = sector[1] - sector[0]
+    out = []
+    for x, cell in zip(np.asarray(frames, dtype=float), cells(box, len(frames))):
+        _, _, d = pair_vectors(x, cell, shell[1] * radius)
+        r = np.linalg.norm(d, axis=1)
+        d = d[(r >= shell[0] * radius) & (np.abs(d[:, c]) < slab * radius)]
+        theta = np.degrees(np.arctan2(d[:, b], d[:, a]) % np.pi)
+        count = np.count_nonzero((theta >= sector[0]) & (theta < sector[1]))
+        ideal = (len(x) * (len(x) - 1) / cell.volume * width / 360.0
+                 * 2 * np.pi * slab * radius**3 * (shell[1]**2 - shell[0]**2))
+        out.append(count / ideal)
+    return np.array(out)
 
 
 def plane_pair_distribution(frames, box, plane: str, half_thickness: float, r_max: float,

@@ -1,0 +1,81 @@
+"""The sheared-structure examples' quick modes (Figs 5-8), with checks that can fail. CSV
+columns are read by name; each tolerance states the quick run's measured value and error
+it is derived from. The analyses themselves are tested on synthetic configurations with
+known answers in test_structure.py (compressional-axis pairs, hexagonal strings, banded
+profiles)."""
+
+import numpy as np
+
+from dpdrot import read_csv
+
+from conftest import run_example
+
+
+def rows_by(data, *keys):
+    out = {}
+    for k in range(len(data[keys[0]])):
+        key = tuple(data[name][k] if isinstance(data[name][k], str) else float(data[name][k])
+                    for name in keys)
+        out[key] = {name: column[k] for name, column in data.items()}
+    return out
+
+
+def test_fig05_compressional_accumulation_grows_with_pe(build, tmp_path):
+    """phi = 0.4, L = 8: Pe 0.25 (3 replicas of 40 time units) and Pe 20 (60 time units).
+    Measured: <sin 2 theta> of the first-shell flow-plane pairs +0.001 +- 0.008 at Pe 0.25
+    and -0.080 +- 0.008 at Pe 20 (7 SE apart); the shear and neutral planes within 2.1 SE of
+    0; compressional / extensional first-shell g 1.19 +- 0.03 at Pe 20."""
+    out = run_example("fig05-microstructure", tmp_path, nprocs="1")
+    assert (tmp_path / "fig05.png").stat().st_size > 10000
+    rows = rows_by(read_csv(tmp_path / "fig05_shell.csv"), "Pe", "plane")
+    pes = sorted({pe for pe, _ in rows})
+    low, high = rows[(pes[0], "xy")], rows[(pes[-1], "xy")]
+    # the sign: pairs accumulate along the compressional axis (symmetry fixes 0 at rest)
+    assert high["sin2"] < -3 * high["sin2_se"], out
+    # the growth from low to high Pe
+    assert low["sin2"] - high["sin2"] > 3 * np.hypot(low["sin2_se"], high["sin2_se"]), out
+    # the shear and neutral planes stay isotropic (z -> -z symmetry): 4 SE, two-sided
+    for pe in pes:
+        for plane in ("xz", "yz"):
+            r = rows[(pe, plane)]
+            assert abs(r["sin2"]) < 4 * r["sin2_se"], (pe, plane, out)
+    ratio = high["g_comp"] / high["g_ext"]
+    ratio_se = ratio * np.hypot(high["g_comp_se"] / high["g_comp"],
+                                high["g_ext_se"] / high["g_ext"])
+    assert ratio - 1 > 3 * ratio_se, out
+    # the shear heats the solvent by 1.3 % at Pe 20 (its peculiar temperature)
+    assert abs(high["T_sol"] - 1) < 0.03, out
+
+
+def test_fig06_strings_from_the_disordered_start(build, tmp_path):
+    """phi = 0.64, L = 8, Pe 1 for 40 time units (strain 0.6): the analysis follows the
+    string fraction and psi6 against strain from the first frame; the start (the builder's
+    disordered state) is far from a string state (0.25 of the colloids in x-strings
+    measured; an ordered run reaches 0.9), and g(r) has no pair inside 1.6 R."""
+    out = run_example("fig06-strings", tmp_path, nprocs="1")
+    for name in ("fig06.png", "fig07.png", "fig06_strip.png"):
+        assert (tmp_path / name).stat().st_size > 10000, name
+    order = read_csv(tmp_path / "fig06.csv")
+    strain = np.asarray(order["strain"], dtype=float)
+    assert strain[0] == 0 and 0.5 < strain[-1] < 0.7, out
+    assert float(order["string_fraction"][0]) < 0.5, out
+    g = read_csv(tmp_path / "fig07.csv")
+    r, gr = (np.asarray(g[k], dtype=float) for k in ("r_over_R", "g"))
+    assert gr[r < 1.6].max() == 0 and gr.max() > 2, out
+
+
+def test_fig08_dilute_profile_is_linear(build, tmp_path):
+    """L = 8, Pe 5: the dilute suspension (phi = 0.05, 100 time units in 20 blocks) has the
+    imposed linear profile (slope 1 within 4 SE, Hotelling's test of its Fourier modes not
+    rejecting, band / core rate 1 within 4 SE); the phi = 0.6 case is analysed (its
+    numbers are the record's, doc/microstructure.md)."""
+    out = run_example("fig08-couette-profiles", tmp_path, nprocs="1")
+    assert (tmp_path / "fig08.png").stat().st_size > 10000
+    rows = rows_by(read_csv(tmp_path / "fig08_linearity.csv"), "phi", "species")
+    phis = sorted({phi for phi, _ in rows})
+    dilute = rows[(phis[0], "sol")]
+    assert abs(dilute["slope"] - 1) < 4 * dilute["slope_se"], out
+    assert dilute["p_linear"] > 1e-3, out
+    assert abs(dilute["band_core"] - 1) < 4 * dilute["band_core_se"], out
+    dense = rows[(phis[-1], "sol")]
+    assert np.isfinite(dense["slope"]) and dense["slope_se"] < 0.05, out
