@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from dpdrot import (block_average, centre_fit, correlated_mean, diffusion_coefficient, local_shear_rate,
+from dpdrot import (block_average, centre_fit, correlated_mean, diffusion_coefficient,
+                    fold_halves, local_shear_rate, local_viscosity, sphere_volume_fraction,
                     msd_multi_origin, parse_thermo, rdf, rpf_shear_stress, rpf_viscosity)
 
 
@@ -113,6 +114,78 @@ def test_local_shear_rate_and_stress():
     r, rate = local_shear_rate(y, 0.3 * y**2, spacing=0.1)
     assert np.allclose(rate, 0.6 * r, rtol=1e-6, atol=1e-6)
     assert np.allclose(rpf_shear_stress([0.0, 2.5, 5.0, 7.5], 10.0, 3.0, 0.1), [0.75, 0.0, 0.75, 0.0])
+
+
+def synthetic_rpf(shear_rate_of_stress, box_height=20.0, rho=3.0, g=0.05, nbins=400):
+    """A reverse-Poiseuille profile of a fluid whose shear rate at stress S is given: in
+    each half, v(u) = integral from u to H/2 of rate(rho g u') du' (u from the centreline),
+    the second half opposite."""
+    from scipy.integrate import cumulative_trapezoid
+    H = box_height / 2
+    y = (np.arange(nbins) + 0.5) * box_height / nbins
+    u = np.linspace(0, H / 2, 4001)
+    rate = shear_rate_of_stress(rho * g * u)
+    v_of_u = cumulative_trapezoid(rate[::-1], u, initial=0)[::-1]   # 0 at the edge u = H/2
+    s = np.where(y < H, y, y - H)
+    v = np.interp(np.abs(s - H / 2), u, v_of_u)
+    return y, np.where(y < H, v, -v), rho, g
+
+
+@pytest.mark.parametrize("law", ["power", "cross"])
+def test_profile_method_recovers_the_viscosity_law(law):
+    """Section 3.5's method on exact profiles of a power-law fluid (eta = K rate^(n - 1),
+    n = 0.6) and a Cross fluid (eta = eta_inf + (eta0 - eta_inf) / (1 + (lam rate)^m)):
+    the local viscosity against the local rate follows the law within 1 % away from the
+    centreline, and for the Cross fluid the centre fit gives eta0 within 2 %. The Cross
+    exponent is m = 2, whose profile is even in the distance from the centreline as the
+    centre fit's polynomial assumes (m = 1 adds a |u|^3 term: 7.51 instead of 8, -6 %)."""
+    from scipy.optimize import brentq
+    if law == "power":
+        K, n = 4.0, 0.6
+        def eta_of(rate):
+            return K * rate ** (n - 1)
+        def rate_of(stress):
+            return (stress / K) ** (1 / n)
+    else:
+        eta0, eta_inf, lam, m = 8.0, 3.0, 20.0, 2.0
+        def eta_of(rate):
+            return eta_inf + (eta0 - eta_inf) / (1 + (lam * rate) ** m)
+        def rate_of(stress):
+            return np.array([brentq(lambda r: eta_of(r) * r - S, 0, S / eta_inf + 1) if S > 0
+                             else 0.0 for S in np.atleast_1d(stress)])
+    y, v, rho, g = synthetic_rpf(rate_of)
+    mid, rate, stress, eta = local_viscosity(y, v, 20.0, rho, g, spacing=0.1, margin=1.0)
+    assert len(mid) > 50
+    assert np.allclose(eta, eta_of(rate), rtol=0.01), np.max(np.abs(eta / eta_of(rate) - 1))
+    if law == "cross":
+        eta_c, _ = centre_fit(y, v, centre=5.0, halfwidth=1.0, rho=rho, g=g)
+        assert eta_c == pytest.approx(eta0, rel=0.02)
+
+
+def test_fold_halves_and_sphere_volume_fraction():
+    """Folding: an RPF velocity profile (odd between halves, mirror-symmetric in each)
+    folds with zero spread; a broken symmetry shows in the spread. Volume fraction: spheres
+    whose centres are uniform give phi = n V_sphere everywhere; a single slab of centres
+    gives the sphere's cross-section profile; phi integrates to N V_sphere / area."""
+    y = (np.arange(40) + 0.5) * 0.5
+    H = 10.0
+    s = np.where(y < H, y, y - H)
+    v = np.where(y < H, 1, -1) * s * (H - s)
+    s_fold, mean, spread = fold_halves(y, v, 20.0, parity=-1)
+    assert np.allclose(mean, (s_fold * (H - s_fold))) and np.allclose(spread, 0)
+    assert fold_halves(y, v + 0.1 * (y < 5), 20.0, parity=-1)[2].max() > 0.04
+    with pytest.raises(ValueError):
+        fold_halves(y[:-2], v[:-2], 19.0, parity=-1)
+    R, period = 0.98, 20.0
+    yb = (np.arange(200) + 0.5) * period / 200
+    uniform = sphere_volume_fraction(yb, np.full(200, 0.1), R, period)
+    assert np.allclose(uniform, 0.1 * 4 / 3 * np.pi * R**3)
+    one = np.zeros(200)
+    one[100] = 1.0 / 0.1                     # one centre per unit area in a bin of 0.1
+    phi = sphere_volume_fraction(yb, one, R, period)
+    assert phi.sum() * 0.1 == pytest.approx(4 / 3 * np.pi * R**3, rel=1e-9)
+    assert phi[100] == pytest.approx(np.pi * (R**2 - 0.05**2 / 3) , rel=1e-3)
+    assert phi[np.abs(yb - yb[100]) > R + 0.1].max() == 0
 
 
 def test_fix_output_readers(tmp_path):

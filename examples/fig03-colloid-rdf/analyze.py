@@ -10,19 +10,24 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from dpdrot import rdf, read_dump_box, read_dump_frames  # noqa: E402
+from dpdrot import mean_sem, rdf, read_dump_box, read_dump_frames  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.params import R_COLLOID, colloid_volume  # noqa: E402
 from dpdrot.structure import carnahan_starling_contact, first_peak  # noqa: E402
 
 
-def measure(path, nbins_per_R=20):
+def measure(path, nbins_per_R=20, nblocks=5):
+    """(phi, r / R, g of all frames, first-peak height of each of nblocks blocks of
+    frames: its spread is the peak's standard error)."""
     x = read_dump_frames(path, ["x", "y", "z"])
     box = read_dump_box(path)
     r_max = min(0.5 * box.min(), 5 * R_COLLOID)
-    r, g = rdf(x, box, r_max, int(nbins_per_R * r_max / R_COLLOID))
+    nbins = int(nbins_per_R * r_max / R_COLLOID)
+    r, g = rdf(x, box, r_max, nbins)
+    peaks = [first_peak(r / R_COLLOID, rdf(block, box, r_max, nbins)[1], r_min=1.5,
+                        window=0.3)[1] for block in np.array_split(x, nblocks)]
     phi = x.shape[1] * colloid_volume() / np.prod(box)
-    return phi, r / R_COLLOID, g
+    return phi, r / R_COLLOID, g, peaks
 
 
 def main(run_dir=".", mode="quick"):
@@ -34,12 +39,14 @@ def main(run_dir=".", mode="quick"):
     ax = fig.axes(figsize=(5.5, 4))
     rows, summary = [], []
     for k, path in enumerate(dumps):
-        phi, x, g = measure(path)
+        phi, x, g, block_peaks = measure(path)
         r_peak, g_peak = first_peak(x, g, r_min=1.5, window=0.3)
+        peak_se = mean_sem(block_peaks)[1]
         g_cs = float(carnahan_starling_contact(phi))
         inside = g[x < 1.8].max()
-        fig.say(f"phi = {phi:.3f}: first peak g = {g_peak:.2f} at r/R = {r_peak:.2f};"
-                f" CS contact {g_cs:.2f} (ratio {g_peak / g_cs:.2f}); max g below r/R = 1.8:"
+        fig.say(f"phi = {phi:.3f}: first peak g = {g_peak:.2f} +- {peak_se:.2f} (5 blocks of"
+                f" frames) at r/R = {r_peak:.2f}; CS contact {g_cs:.2f} (ratio"
+                f" {g_peak / g_cs:.2f} +- {peak_se / g_cs:.2f}); max g below r/R = 1.8:"
                 f" {inside:.3f}")
         summary.append((phi, r_peak, g_peak, g_cs, inside))
         ax.plot(x, g + 1.0 * k, label=f"phi = {phi:.2f}" + (" (+%d)" % k if k else ""))

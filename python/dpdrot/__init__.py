@@ -15,7 +15,7 @@ from .readers import (loop_times, parse_thermo, read_ave_chunk, read_ave_time,  
 from .stats import (BlockStats, block_average, correlated_mean, diffusion_coefficient, mean_sem,  # noqa: F401
                     msd_multi_origin, ratio_error)
 from .structure import rdf  # noqa: F401
-from .flow import (Banding, Profile, RPFFit, centre_fit, chunk_profile,  # noqa: F401
-                   lees_edwards_banding, local_shear_rate, rpf_shear_stress, rpf_viscosity,
-                   shear_rate_profile, velocity_profile)
+from .flow import (Banding, Profile, RPFFit, centre_fit, chunk_profile, fold_halves,  # noqa: F401
+                   lees_edwards_banding, local_shear_rate, local_viscosity, rpf_shear_stress,
+                   rpf_viscosity, shear_rate_profile, sphere_volume_fraction, velocity_profile)
 from .rheology import lees_edwards_viscosity  # noqa: F401

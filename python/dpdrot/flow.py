@@ -71,6 +71,65 @@ def local_shear_rate(y, v, spacing: float):
     return 0.5 * (grid[1:] + grid[:-1]), np.diff(vg) / spacing
 
 
+def local_viscosity(y, v, box_height: float, rho: float, g: float, spacing: float,
+                    margin: float = 0.0):
+    """The paper's profile method (section 3.5) on the first half [0, H) of a reverse
+    Poiseuille profile: the local shear rate |dv/dy| by central differences of a cubic
+    spline (local_shear_rate), the imposed stress |S_xy| = rho g |H/2 - y| there, and
+    the local viscosity S / rate, at midpoints at least `margin` from the centreline
+    (where both vanish). Returns (y, rate, stress, eta)."""
+    y = np.asarray(y, dtype=float)
+    H = 0.5 * box_height
+    first = y < H
+    mid, rate = local_shear_rate(y[first], np.asarray(v, dtype=float)[first], spacing)
+    rate = np.abs(rate)
+    stress = rpf_shear_stress(mid, box_height, rho, g)
+    keep = np.abs(mid - 0.5 * H) >= margin
+    return mid[keep], rate[keep], stress[keep], stress[keep] / rate[keep]
+
+
+def fold_halves(y, f, box_height: float, parity: int):
+    """A reverse-Poiseuille profile folded onto one half-channel coordinate
+    s = distance from the nearer channel edge in [0, H/2]: the four quarter-profiles
+    (two halves, each mirrored about its centre) are averaged, the second half's values
+    multiplied by parity (-1 for the velocity, +1 for densities and volume fractions).
+    y must be bin centres of a uniform grid over [0, box_height) with a multiple of 4 bins.
+    Returns (s, mean, spread): spread is the standard deviation of the four quarters,
+    the check of the symmetry the fold assumes."""
+    y = np.asarray(y, dtype=float)
+    f = np.asarray(f, dtype=float)
+    n = len(y)
+    if n % 4:
+        raise ValueError(f"{n} bins do not fold into four quarters")
+    q = n // 4
+    quarters = np.stack([f[:q], f[2 * q - 1:q - 1:-1], parity * f[2 * q:3 * q],
+                         parity * f[:3 * q - 1:-1]])
+    return y[:q], quarters.mean(axis=0), quarters.std(axis=0, ddof=1)
+
+
+def sphere_volume_fraction(y, centres_density, radius: float, period: float):
+    """Volume fraction phi(y) of spheres of `radius` from the number density of their
+    centres per unit volume in slabs of y (uniform bins over one period, periodic): each
+    centre at y' fills pi (R^2 - (y - y')^2) of the slab at y, so phi = n * A (a
+    convolution), and phi integrates to the number of spheres times their volume."""
+    y = np.asarray(y, dtype=float)
+    n = np.asarray(centres_density, dtype=float)
+    dy = period / len(y)
+    offsets = np.arange(-int(np.ceil(radius / dy)), int(np.ceil(radius / dy)) + 1)
+    # the cross-section averaged over each bin (exact for a bin-constant density)
+    kernel = np.array([_slab_cross_section(k * dy, dy, radius) for k in offsets])
+    return sum(w * np.roll(n, k) for k, w in zip(offsets, kernel))
+
+
+def _slab_cross_section(shift: float, width: float, radius: float) -> float:
+    """The integral of a sphere's cross-section pi (R^2 - u^2) over the bin of width
+    `width` whose centre lies `shift` from the sphere's centre."""
+    lo, hi = max(shift - width / 2, -radius), min(shift + width / 2, radius)
+    if hi <= lo:
+        return 0.0
+    return float(np.pi * ((radius**2 * hi - hi**3 / 3) - (radius**2 * lo - lo**3 / 3)))
+
+
 @dataclass
 class Profile:
     """A binned mean profile with standard errors (velocity_profile)."""

@@ -7,6 +7,9 @@ from __future__ import annotations
 
 from .decks import lees_edwards, solvent_box
 from .flow import rpf_viscosity
+import numpy as np
+
+from . import params
 from .params import solvent_pair
 from .readers import parse_thermo, read_ave_chunk, read_dump_frames
 from .rheology import lees_edwards_viscosity
@@ -66,3 +69,17 @@ run {every * 500}
     x = read_dump_frames(out / "traj.dump", ["xu", "yu", "zu"])
     return group_diffusion(x, every * dt, max_lag=100, fit_from=2.0)
 
+
+
+GROOT_WARREN_ALPHA = 0.101     # p = rho kT + alpha a rho^2 (Groot & Warren 1997, rho > 2)
+
+
+def groot_warren_sound_speed(a: float | None = None, rho: float | None = None,
+                             kT: float | None = None, mass: float = 1.0) -> float:
+    """Isothermal sound speed of a DPD solvent from the Groot-Warren equation of state,
+    c_s^2 = (kT + 2 alpha a rho) / m; by default the shipped set's solvent (a_ss, density
+    3, kT): about 4.0, so a flow's Mach number is v / 4."""
+    a = params.coefficients()[(1, 1)]["a"] if a is None else a
+    rho = params.SOLVENT_DENSITY if rho is None else rho
+    kT = params.KT if kT is None else kT
+    return float(np.sqrt((kT + 2 * GROOT_WARREN_ALPHA * a * rho) / mass))

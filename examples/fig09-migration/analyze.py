@@ -1,0 +1,172 @@
+#!/usr/bin/python3
+"""Figures 9-11: shear-induced migration in reverse Poiseuille flow. Every profile is
+folded onto the distance s from the nearer channel edge (two halves, each mirrored about
+its centreline: dpdrot.flow.fold_halves), and the spread of the four quarters is printed as
+the check of that symmetry. Per case:
+  - the solvent alone (phi = 0): its viscosity from the parabola of both halves
+    (flow.rpf_viscosity) against eta_s of the parameter set, the control;
+  - a suspension: the colloid volume fraction phi(s) from the centres' number density
+    convolved with the sphere (flow.sphere_volume_fraction), over its bulk value; the
+    centre/edge ratio (phi over the central quarter of the half-channel, s in
+    [3H/8, H/2], over the quarter at the edges, s in [0, H/8]) by successive quarters of
+    the run (the drift towards the steady state); the velocity profile against the
+    parabola of the same flow rate, with the bluntness v_max / (1.5 v_mean) (1 for a
+    parabola); the zero-shear viscosity of the centre fit (flow.centre_fit);
+  - the flow numbers: Pe = (v_max / (H/2)) R^2 / D0, Reynolds rho v_max H / eta and Mach
+    v_max / c_s (c_s of the solvent's Groot-Warren equation of state).
+Writes fig09.png + fig09.csv (phi(s) / phi_bulk of every suspension), fig10.png + fig10.csv
+(velocity profiles and their parabolas) and fig11.png + fig11.csv (the centre/edge ratio
+against Pe). Errors come from the output blocks of the second half of each run."""
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from dpdrot import (centre_fit, fold_halves, mean_sem, read_ave_chunk,  # noqa: E402
+                    rpf_viscosity, sphere_volume_fraction)
+from dpdrot.figure import Figure, arguments  # noqa: E402
+from dpdrot.params import ETA_S, KT, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
+from dpdrot.solvent import groot_warren_sound_speed  # noqa: E402
+
+D0 = KT / (6 * math.pi * ETA_S * R_COLLOID)
+MASS_DENSITY = SOLVENT_DENSITY    # solvent mass 1 (the set); the colloids are neutrally buoyant
+
+
+def read_cases(run):
+    cases = []
+    for line in (run / "cases.txt").read_text().split("\n"):
+        if line.strip():
+            phi, phi_actual, accel, dt, W, H, tag = line.split()
+            cases.append(dict(phi=float(phi_actual), accel=float(accel), W=float(W),
+                              H=float(H), tag=tag))
+    return cases
+
+
+def chunks(run, species, case):
+    """(y, number density per block, u_x per block) of one species."""
+    _, names, data = read_ave_chunk(run / f"{species}_{case['tag']}.dat")
+    col = {n: k for k, n in enumerate(names)}
+    return data[0, :, col["Coord1"]], data[:, :, col["density/number"]], data[:, :, col["vx"]]
+
+
+def folded(y, blocks, height, parity):
+    """The blocks' mean profile folded: (s, mean, SE, symmetry), SE from the spread of the
+    folded blocks, symmetry the rms spread of the four quarters of the mean profile over
+    the SE of one unfolded bin (about 1 when the halves agree within noise)."""
+    mean, se = mean_sem(blocks, axis=0)
+    s, fold, spread = fold_halves(y, mean, height, parity)
+    fold_se = mean_sem([fold_halves(y, b, height, parity)[1] for b in blocks], axis=0)[1]
+    return s, fold, fold_se, float(np.sqrt(np.mean(spread**2)) / np.sqrt(np.mean(se**2)))
+
+
+def centre_edge(s, phi, H):
+    centre, edge = s >= 3 * H / 8, s < H / 8
+    return phi[..., centre].mean(axis=-1) / phi[..., edge].mean(axis=-1)
+
+
+def measure(run, c):
+    height = 2 * c["H"]
+    y, n_sol, u_sol = chunks(run, "sol", c)
+    late = slice(len(u_sol) // 2, None)
+    s, v, v_se, v_spread = folded(y, u_sol[late], height, -1)
+    fit = rpf_viscosity(y, u_sol[late].mean(axis=0), height, MASS_DENSITY, c["accel"])
+    # its error from the blocks' own fits
+    eta_se = mean_sem([rpf_viscosity(y, b, height, MASS_DENSITY, c["accel"]).eta
+                       for b in u_sol[late]])[1]
+    c.update(s=s, v=v, v_se=v_se, v_spread=v_spread, fit=fit, eta_se=eta_se)
+    vmax, vmean = v.max(), v.mean()
+    c["bluntness"] = vmax / (1.5 * vmean)
+    c["Pe"] = vmax / (c["H"] / 2) * R_COLLOID**2 / D0
+    if c["phi"] > 0:
+        _, n_col, _ = chunks(run, "col", c)
+        phi_blocks = np.array([sphere_volume_fraction(y, n, R_COLLOID, height) for n in n_col])
+        bulk = phi_blocks.mean()
+        s, phi, phi_se, phi_spread = folded(y, phi_blocks[late] / bulk, height, +1)
+        ratios = [centre_edge(s, folded(y, phi_blocks[q] / bulk, height, +1)[1], c["H"])
+                  for q in np.array_split(np.arange(len(phi_blocks)), 4)]
+        late_ratio = np.array([centre_edge(s, fold_halves(y, b / bulk, height, 1)[1], c["H"])
+                               for b in phi_blocks[late]])
+        c.update(phi_s=phi, phi_se=phi_se, phi_spread=phi_spread, quarters=ratios,
+                 ratio=mean_sem(late_ratio), bulk=bulk)
+        c["eta0"] = centre_fit(s, v, centre=c["H"] / 2, halfwidth=c["H"] / 4,
+                               rho=MASS_DENSITY, g=c["accel"])[0]
+    eta = c.get("eta0", fit.eta)
+    c["Re"] = MASS_DENSITY * vmax * c["H"] / eta
+    c["Ma"] = vmax / groot_warren_sound_speed()
+    return c
+
+
+def main(run_dir=".", mode="quick"):
+    run = Path(run_dir)
+    cases = [measure(run, c) for c in read_cases(run)]
+    fig9 = Figure(run, "fig09", "Figure 9: colloid volume fraction across the channel in"
+                  " reverse Poiseuille flow (migration towards the centreline)")
+    ax9 = fig9.axes(figsize=(5.5, 4))
+    fig10 = Figure(run, "fig10", "Figure 10: velocity profile against the parabola of the"
+                   " same flow rate")
+    ax10 = fig10.axes(figsize=(5.5, 4))
+    fig11 = Figure(run, "fig11", "Figure 11: migration against Pe (centre/edge volume"
+                   " fraction ratio)")
+    ax11 = fig11.axes(figsize=(5.5, 4))
+    rows9, rows10, rows11 = [], [], []
+    for c in cases:
+        label = f"phi {c['phi']:.2f}, accel {c['accel']:g}"
+        fig10.say(f"{label} (W {c['W']:g}, H {c['H']:g}): v_max {c['v'].max():.3f}, Pe"
+                  f" {c['Pe']:.1f}, Re {c['Re']:.2f}, Ma {c['Ma']:.3f}, bluntness"
+                  f" {c['bluntness']:.3f}; the four quarters of the velocity profile differ"
+                  f" by {c['v_spread']:.2f} x their noise")
+        u = c["s"] / c["H"]
+        parabola = 6 * c["v"].mean() * u * (1 - u)      # the same flow rate, Newtonian
+        ax10.errorbar(c["s"], c["v"], yerr=c["v_se"], fmt="o", ms=3, label=label)
+        ax10.plot(c["s"], parabola, "--", lw=0.8)
+        rows10 += [(c["phi"], c["accel"], si, vi, ei, pi)
+                   for si, vi, ei, pi in zip(c["s"], c["v"], c["v_se"], parabola)]
+        if c["phi"] == 0:
+            fig10.compare(f"solvent viscosity from its parabola ({label})", c["fit"].eta,
+                          target=ETA_S, se=c["eta_se"], what="eta_s of the set")
+            rows11.append((0.0, c["accel"], c["Pe"], np.nan, np.nan, c["bluntness"], c["Ma"],
+                           c["fit"].eta, c["eta_se"]))
+            continue
+        fig9.say(f"{label}: centre/edge phi ratio {c['ratio'][0]:.3f} +- {c['ratio'][1]:.3f}"
+                 f" over the second half; by quarter of the run "
+                 + ", ".join(f"{r:.3f}" for r in c["quarters"])
+                 + f"; the four quarters of phi(y) differ by {c['phi_spread']:.2f} x their"
+                 f" noise; eta0 of the centre fit {c['eta0']:.2f}")
+        ax9.errorbar(c["s"] / c["H"], c["phi_s"], yerr=c["phi_se"], fmt="o-", ms=3, label=label)
+        rows9 += [(c["phi"], c["accel"], c["Pe"], si / c["H"], p, e)
+                  for si, p, e in zip(c["s"], c["phi_s"], c["phi_se"])]
+        rows11.append((c["phi"], c["accel"], c["Pe"], *c["ratio"], c["bluntness"], c["Ma"],
+                       c["eta0"], np.nan))
+        ax11.errorbar([c["Pe"]], [c["ratio"][0]], yerr=[c["ratio"][1]], fmt="o", label=label)
+    suspensions = [c for c in cases if c["phi"] > 0]
+    for c in suspensions:
+        r, se = c["ratio"]
+        fig9.say(f"paper: enriched at the centre, depleted at the walls: phi {c['phi']:.2f},"
+                 f" Pe {c['Pe']:.1f}: centre/edge {r:.3f} +- {se:.3f} "
+                 + ("(enriched beyond 3 SE)" if r - 1 > 3 * se else "(undecided within 3 SE)"))
+    ax9.axhline(1, color="k", lw=0.6)
+    ax9.set_xlabel("s / H (distance from the channel edge)")
+    ax9.set_ylabel("phi / phi_bulk")
+    ax9.legend(fontsize=7)
+    ax10.set_xlabel("s (distance from the channel edge)")
+    ax10.set_ylabel("u_x (folded)")
+    ax10.legend(fontsize=7)
+    ax11.axhline(1, color="k", lw=0.6)
+    ax11.set_xscale("log")
+    ax11.set_xlabel("Pe = (v_max / (H/2)) R^2 / D0")
+    ax11.set_ylabel("centre / edge volume fraction")
+    fig9.save(["phi", "accel", "Pe", "s_over_H", "phi_over_bulk", "se"], rows9,
+              fmt=[".4f", "g", ".3f", ".4f", ".4f", ".4f"])
+    fig10.save(["phi", "accel", "s", "u_x", "se", "parabola"], rows10,
+               fmt=[".4f", "g", ".4f", ".5f", ".5f", ".5f"])
+    fig11.save(["phi", "accel", "Pe", "centre_edge", "centre_edge_se", "bluntness", "Ma",
+                "eta", "eta_se"], rows11,
+               fmt=[".4f", "g", ".3f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f"])
+    return cases
+
+
+if __name__ == "__main__":
+    main(*arguments())
