@@ -37,6 +37,7 @@ PLANE_NAMES = {"xy": "flow (x,y)", "xz": "shear (x,z)", "yz": "neutral (y,z)"}
 # the first shell of g(r) in units of R: from just inside contact (the soft wall lets
 # pairs reach 1.8 R) to the first minimum's inner flank
 SHELL = (1.8, 2.5)
+CONTACT = (1.8, 2.1)   # the contact peak alone (the soft wall lets pairs reach 1.8 R)
 WINDOW = 3.0           # half-width of the images in diameters (a 6 x 6 window)
 NBINS = 24
 
@@ -62,6 +63,11 @@ def replica_numbers(frames, boxes):
         out[f"sin2_{plane}"] = correlated_mean(angles.frame["sin2"])
     for name, sector in (("comp", (90.0, 180.0)), ("ext", (0.0, 90.0))):
         out[f"g_{name}"] = correlated_mean(sector_pair_density(frames, boxes, shell=SHELL,
+                                                               sector=sector))
+    # at contact, within 22.5 degrees of each axis (the boundary layer Stokesian dynamics
+    # describes)
+    for name, sector in (("contact_comp", (112.5, 157.5)), ("contact_ext", (22.5, 67.5))):
+        out[f"g_{name}"] = correlated_mean(sector_pair_density(frames, boxes, shell=CONTACT,
                                                                sector=sector))
     return out
 
@@ -162,15 +168,18 @@ def claims(fig, cases):
         worst = max(abs(c[f"sin2_{plane}"].mean) / c[f"sin2_{plane}"].sem for c in cases)
         fig.say(f"paper: {PLANE_NAMES[plane]} stays isotropic: largest |<sin 2 theta>| over the"
                 f" Pe's {worst:.1f} SE")
+    for c in cases:
+        comp, ext = c["g_contact_comp"], c["g_contact_ext"]
+        fig.say(f"contact (1.8-2.1 R) g at Pe = {c['Pe']:g}: compressional axis +-22.5 deg"
+                f" {comp}, extensional {ext}")
     if len(cases) >= 2:
         a, b = cases[-2], cases[-1]
-        ga, gb = a["g_comp"], b["g_comp"]
+        ga, gb = a["g_contact_comp"], b["g_contact_comp"]
         slope = np.log(gb.mean / ga.mean) / np.log(b["Pe"] / a["Pe"])
         slope_se = np.hypot(ga.sem / ga.mean, gb.sem / gb.mean) / np.log(b["Pe"] / a["Pe"])
-        fig.say(f"Stokesian dynamics: compressional contact g ~ Pe^0.7 at Pe >> 1; here the"
-                f" first-shell compressional g grows as Pe^{slope:.2f} +- {slope_se:.2f} from"
-                f" Pe = {a['Pe']:g} to {b['Pe']:g} (a shell average, 1.8-2.5 R, not the"
-                " contact value)")
+        fig.say(f"Stokesian dynamics (Morris & Katyal 2002): the compressional contact value"
+                f" grows like Pe^0.7 at Pe >> 1; here as Pe^{slope:.2f} +- {slope_se:.2f} from"
+                f" Pe = {a['Pe']:g} to {b['Pe']:g}")
 
 
 if __name__ == "__main__":

@@ -9,7 +9,7 @@ disordered start. Per case (series, Pe):
     lattice or the single peaks of a glass);
   - the same measures of the first frame (the builder's start) as the disordered
     reference: order counts only beyond 3 SE above it.
-Writes fig06.png (order against strain, the plane g's of the first case), fig06.csv (order
+Writes fig06.png (order against strain, the plane g's of the most ordered case), fig06.csv (order
 against strain), fig07.png + fig07.csv (g(r) of every case) and fig06_strip.png (colloids
 projected on (y, z) at four strains, those in strings coloured: the paper's Supporting
 Information movie as a strip). Prints the ordering strain (the first strain after which
@@ -91,7 +91,7 @@ def main(run_dir=".", mode="quick"):
     axes = fig.axes(ncols=5, figsize=(18, 3.6))
     fig7 = Figure(run, "fig07", "Figure 7: g(r) of the sheared dense state")
     ax7 = fig7.axes(figsize=(5.5, 4))
-    order_rows, rdf_rows, first = [], [], True
+    order_rows, rdf_rows = [], []
     for c in cases:
         dump = run / f"colloids_{c['tag']}.dump"
         frames = read_dump_frames(dump, ["x", "y", "z"])
@@ -140,18 +140,31 @@ def main(run_dir=".", mode="quick"):
         order_rows += [(c["series"], c["Pe"], s, *o) for s, o in zip(c["strain"], order)]
         r, g = rdf(frames[last], boxes[last.start:], 5 * R_COLLOID, 100)
         ax7.plot(r / R_COLLOID, g, label=f"{c['series']} Pe {c['Pe']:g}")
+        # the second shell: one broad peak (a glass or fluid), or split at sqrt(3) x 2R and
+        # 2 x 2R (3.46 R, 4 R: a hexagonal string lattice or close-packed layers)
+        x = r / R_COLLOID
+        shell = np.flatnonzero((x > 3.0) & (x < 4.6))
+        maxima = [k for k in shell[1:-1] if g[k] >= g[k - 1] and g[k] > g[k + 1] and g[k] > 1.2]
+        # two peaks count as split when a dip of 10 % lies between them (not bin noise)
+        maxima = [k for i, k in enumerate(maxima)
+                  if i == 0 or g[maxima[i - 1]:k].min() < 0.9 * min(g[k], g[maxima[i - 1]])]
+        fig7.say(f"{c['series']} Pe {c['Pe']:g}: first peak {g.max():.2f} at r/R"
+                 f" {x[np.argmax(g)]:.2f}; second-shell maxima above 1.2: "
+                 + (", ".join(f"{g[k]:.2f} at {x[k]:.2f}" for k in maxima) or "none")
+                 + (" (split)" if len(maxima) >= 2 else ""))
         rdf_rows += [(c["series"], c["Pe"], ri, gi) for ri, gi in zip(r / R_COLLOID, g)]
-        if first:
-            for ax, (plane, name) in zip(axes[2:], PLANES):
-                centres, gp = plane_pair_distribution(frames[last], boxes[last.start:], plane,
-                                                      R_COLLOID, 3.5 * 2 * R_COLLOID, 35)
-                d = centres / (2 * R_COLLOID)
-                ax.imshow(gp.T, origin="lower", extent=(-3.5, 3.5, -3.5, 3.5), vmin=0, vmax=4)
-                ax.set_title(f"{c['series']} Pe {c['Pe']:g}: {name}", fontsize=9)
-                ax.set_xlabel(f"{plane[0]} / 2R")
-                ax.set_ylabel(f"{plane[1]} / 2R")
-            strip(run, c, frames, boxes)
-            first = False
+        c.update(frames=frames, boxes=boxes, last=last)
+    # the plane g's (Fig. 6) and the strip of the most ordered case
+    best = max(cases, key=lambda c: c["final"].mean)
+    frames, boxes, last = best["frames"], best["boxes"], best["last"]
+    for ax, (plane, name) in zip(axes[2:], PLANES):
+        centres, gp = plane_pair_distribution(frames[last], boxes[last.start:], plane,
+                                              R_COLLOID, 3.5 * 2 * R_COLLOID, 35)
+        ax.imshow(gp.T, origin="lower", extent=(-3.5, 3.5, -3.5, 3.5), vmin=0, vmax=4)
+        ax.set_title(f"{best['series']} Pe {best['Pe']:g}, last third: {name}", fontsize=9)
+        ax.set_xlabel(f"{plane[0]} / 2R")
+        ax.set_ylabel(f"{plane[1]} / 2R")
+    strip(run, best, frames, boxes)
     axes[0].set_xlabel("strain")
     axes[0].set_ylabel("fraction of colloids in x-strings")
     axes[1].set_xlabel("strain")

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from dpdrot import (chunk_profile, correlated_mean, lees_edwards_banding, read_ave_chunk,  # noqa: E402
+from dpdrot import (chunk_profile, correlated_mean, mean_sem, lees_edwards_banding, read_ave_chunk,  # noqa: E402
                     read_ave_time, read_dump_cells, read_dump_frames)
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.params import R_COLLOID  # noqa: E402
@@ -94,6 +94,10 @@ def main(run_dir=".", mode="quick"):
             c[species] = band
             quarters = [lees_edwards_banding(y, u[q], 1.0, 1.0, edge).ratio
                         for q in np.array_split(np.arange(len(u)), 4) if len(q) >= 6]
+            # the quarters as four independent runs: their spread is the error when the
+            # structure (and a band) changes more slowly than a block
+            c[species + "_quarters"] = (mean_sem([r for r, _ in quarters]) if len(quarters) == 4
+                                        else (np.nan, np.nan))
             modes = ", ".join(f"{a:+.4f} +- {e:.4f}" for a, e in band.modes[:2])
             fig.say(f"  {SPECIES[species]:9s}: slope {band.rate[0]:.3f} +- {band.rate[1]:.3f}"
                     f" (imposed 1); lowest mode of u - line (sin, cos) {modes}, linear p ="
@@ -124,13 +128,15 @@ def main(run_dir=".", mode="quick"):
 def claims(fig, cases):
     for c in cases:
         band = c["sol"]
-        banded = band.ratio[0] - 1 > 3 * band.ratio[1]
+        se = np.nanmax([band.ratio[1], c["sol_quarters"][1]])
+        banded = band.ratio[0] - 1 > 3 * se
         linear = band.p_linear > 1e-3 and not banded
         verdict = ("linear within error" if linear else
                    "high-shear band at the periodic boundary" if banded else
                    "nonlinear, no band at the boundary")
         fig.say(f"phi = {c['phi']:.2f}, Pe = {c['Pe']:g}: solvent profile {verdict}"
-                f" (band/core {band.ratio[0]:.2f} +- {band.ratio[1]:.2f}, p_linear"
+                f" (band/core {band.ratio[0]:.2f} +- {se:.2f}, the larger of the blocks' and the"
+                f" quarters' errors; p_linear"
                 f" {band.p_linear:.2g})")
     fig.say("paper: phi = 0.6 banded (nonlinear), 0.64 ordered nonlinear, melted (Pe ~ 5)"
             " linear")
