@@ -254,6 +254,10 @@ def test_lees_edwards_banding_linear_and_banded():
     assert abs(banded.ratio[0] - 10) < 4 * banded.ratio[1] and banded.ratio[0] > 5
     with pytest.raises(ValueError):
         lees_edwards_banding(y, measured(u), L, rate * L, edge=0.1)
+    # four coarse bins (a colloid profile) resolve one mode: its test stays defined
+    coarse = measured(rate * (y - L / 2)).reshape(nblocks, 4, -1).mean(axis=2)
+    few = lees_edwards_banding(y.reshape(4, -1).mean(axis=1), coarse, L, rate * L, edge=3.0)
+    assert few.modes.shape == (2, 2) and 0 <= few.p_linear <= 1
     # the block profiles' mean and error for plotting
     prof = chunk_profile(y, measured(u), np.full((nblocks, nbins), 500.0))
     assert np.all(np.abs(prof.u - u) < 5 * prof.se)

@@ -209,7 +209,8 @@ class Banding:
     blocks; rates in the profile's units (du/dy)."""
     rate: tuple          # slope of one line through the whole profile
     modes: np.ndarray    # (2 x modes, 2): amplitude and SE of sin, cos (2 pi k y / height)
-                         #   of u minus the imposed line, k = 1.. modes
+                         #   of u minus the imposed line, k = 1.. modes (at most
+                         #   (bins - 1) // 2)
     p_linear: float      # probability of modes at least this large if u is the line
     band: tuple          # rate of the bins within `edge` of the cell's boundary, joined
     core: tuple          #   across it; rate of the others
@@ -238,6 +239,10 @@ def lees_edwards_banding(y, u, height: float, jump: float, edge: float, ylo: flo
     y = np.asarray(y, dtype=float)
     u = np.atleast_2d(np.asarray(u, dtype=float))
     nblocks = len(u)
+    # n bins less their mean resolve (n - 1) // 2 sine-cosine pairs without aliasing
+    modes = min(modes, (len(y) - 1) // 2)
+    if modes < 1:
+        raise ValueError(f"{len(y)} bins resolve no Fourier mode")
     if nblocks < 2 * modes + 2:
         raise ValueError(f"{nblocks} blocks cannot test {2 * modes} Fourier modes")
     lower, upper = y - ylo < edge, ylo + height - y < edge
