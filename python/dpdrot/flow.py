@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .stats import mean_sem
+
 
 @dataclass
 class RPFFit:
@@ -177,13 +179,11 @@ def chunk_profile(y, u, counts) -> Profile:
 
 
 def _line_fit(y, u, se):
-    """Weighted least-squares line u = a + b y (weights 1 / se^2): (b, se of b, a, chi^2)."""
+    """Slope of the weighted least-squares line through u(y) (weights 1 / se^2) and its SE."""
     w = 1.0 / np.asarray(se, dtype=float) ** 2
     ym = np.sum(w * y) / w.sum()
     sxx = np.sum(w * (y - ym) ** 2)
-    b = np.sum(w * (y - ym) * u) / sxx
-    a = np.sum(w * u) / w.sum() - b * ym
-    return b, 1.0 / np.sqrt(sxx), a, float(np.sum(w * (u - a - b * y) ** 2))
+    return np.sum(w * (y - ym) * u) / sxx, 1.0 / np.sqrt(sxx)
 
 
 def shear_rate_profile(profile: Profile, window: int = 3):
@@ -198,7 +198,7 @@ def shear_rate_profile(profile: Profile, window: int = 3):
     for k in range(len(y)):
         lo = max(0, min(k - half, len(y) - window))
         s = slice(lo, lo + window)
-        rate[k], rate_se[k], _, _ = _line_fit(y[s], u[s], se[s])
+        rate[k], rate_se[k] = _line_fit(y[s], u[s], se[s])
     return y, rate, rate_se
 
 
@@ -251,7 +251,7 @@ def lees_edwards_banding(y, u, height: float, jump: float, edge: float, ylo: flo
         raise ValueError(f"edge {edge} leaves fewer than two bins in the band or the core")
 
     def stats(values):
-        return float(values.mean()), float(values.std(ddof=1) / np.sqrt(len(values)))
+        return tuple(float(v) for v in mean_sem(values))
     periodic = u - jump / height * (y - ylo)
     periodic -= periodic.mean(axis=1, keepdims=True)
     phase = 2 * np.pi * (y - ylo) / height

@@ -18,7 +18,7 @@ import numpy as np
 
 from .hydro import unbounded_diffusion
 from .params import INERTIA_FACTOR, KT
-from .stats import BlockStats
+from .stats import BlockStats, autocorrelation  # noqa: F401 (autocorrelation: its old home)
 
 # Dilute-suspension hindrance of the short-time self-diffusion: D = D0 (1 - a phi)
 # (translation: Batchelor 1976, a = 1.832; rotation: Degiorgio, Piazza & Jones 1995, 0.631).
@@ -49,18 +49,6 @@ def driven_friction(samples, sample_time: float, inertia: float, drive: float,
 def colloid_inertia(mass: float, radius: float) -> float:
     """Moment of inertia of the solid sphere both fixes assume, I = k m R^2."""
     return INERTIA_FACTOR * mass * radius**2
-
-
-def autocorrelation(x, max_lag: int) -> np.ndarray:
-    """<x(0) x(t)> for lags 0..max_lag, averaged over all origins and over the columns of
-    x (frames, series), by FFT with the exact per-lag normalisation."""
-    x = np.asarray(x, dtype=float)
-    x = x.reshape(x.shape[0], -1)
-    n = x.shape[0]
-    size = 1 << int(np.ceil(np.log2(2 * n)))
-    spec = np.fft.rfft(x, size, axis=0)
-    acf = np.fft.irfft(spec * np.conj(spec), size, axis=0)[: max_lag + 1].mean(axis=1)
-    return acf / (n - np.arange(max_lag + 1))
 
 
 def green_kubo_blocks(x, sample_time: float, window: float, max_blocks: int = 10):

@@ -29,6 +29,18 @@ def block_average(series, nblocks: int = 20) -> BlockStats:
     return BlockStats(float(blocks.mean()), float(blocks.std(ddof=1) / np.sqrt(nblocks)), nblocks)
 
 
+def autocorrelation(x, max_lag: int) -> np.ndarray:
+    """<x(0) x(t)> for lags 0..max_lag, averaged over all origins and over the columns of
+    x (frames, series), by FFT with the exact per-lag normalisation."""
+    x = np.asarray(x, dtype=float)
+    x = x.reshape(x.shape[0], -1)
+    n = x.shape[0]
+    size = 1 << int(np.ceil(np.log2(2 * n)))
+    spec = np.fft.rfft(x, size, axis=0)
+    acf = np.fft.irfft(spec * np.conj(spec), size, axis=0)[: max_lag + 1].mean(axis=1)
+    return acf / (n - np.arange(max_lag + 1))
+
+
 def correlated_mean(series, window: float = 5.0) -> BlockStats:
     """Mean of a correlated series and its standard error sd x sqrt(2 tau / N) from the
     integrated autocorrelation time tau = 1/2 + sum_k rho_k (in samples), summed up to
@@ -41,9 +53,7 @@ def correlated_mean(series, window: float = 5.0) -> BlockStats:
     n = x.size
     if n < 4:
         raise ValueError(f"series of {n} points is too short for a correlation time")
-    d = x - x.mean()
-    f = np.fft.rfft(d, 2 * n)
-    acf = np.fft.irfft(f * np.conj(f))[:n] / np.arange(n, 0, -1)
+    acf = autocorrelation(x - x.mean(), n - 1)
     if acf[0] == 0:
         return BlockStats(float(x.mean()), 0.0, n)
     rho = acf / acf[0]
