@@ -277,3 +277,15 @@ def test_dump_cells_of_a_tilted_box(tmp_path):
     assert tilted.lo == pytest.approx((0, 0, 0))
     assert tilted.tilt == pytest.approx((-1.5, 0.0, 0.0))
     assert ortho.tilt == (0.0, 0.0, 0.0) and ortho.volume == pytest.approx(720.0)
+
+
+def test_unwrap_follows_particles_across_the_boundary():
+    """Two particles in a box of 10: one drifts +0.7 per frame through x = 10, the other
+    stays; unwrapped, the first moves 0.7 per frame less the pair's mean drift."""
+    from dpdrot.structure import unwrap
+    frames = np.zeros((30, 2, 3))
+    frames[:, 0, 0] = np.mod(9.0 + 0.7 * np.arange(30), 10.0)
+    frames[:, 1] = 5.0
+    u = unwrap(frames, [10.0, 10.0, 10.0])
+    assert np.allclose(np.diff(u[:, 0, 0] - u[:, 1, 0]), 0.7)
+    assert np.allclose(u[:, :, 0].mean(axis=1), u[0, :, 0].mean())

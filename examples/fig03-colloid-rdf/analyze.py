@@ -1,7 +1,12 @@
 #!/usr/bin/python3
 """Figure 3: equilibrium colloid g(r) against r/R for each volume fraction. Writes fig03.png
 and fig03.csv and compares the first-peak (contact) value with the Carnahan-Starling
-hard-sphere contact value (1 - phi/2)/(1 - phi)^3 at the same phi."""
+hard-sphere contact value (1 - phi/2)/(1 - phi)^3 at the same phi. From the same frames:
+the colloids' long-time self-diffusion D_L (mean-squared displacement of the unwrapped
+centres, slope fitted over the second half of lags up to 40 % of the run, error over 8
+groups of colloids) over D0 = kT / (6 pi eta_s R), and the time R^2 / (6 D_L) to diffuse a
+radius, the structural relaxation time that sets the lowest Pe of a zero-shear plateau
+(fig03_diffusion.csv)."""
 
 import re
 import sys
@@ -12,8 +17,25 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from dpdrot import mean_sem, rdf, read_dump_box, read_dump_frames  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
-from dpdrot.params import R_COLLOID, colloid_volume  # noqa: E402
-from dpdrot.structure import carnahan_starling_contact, first_peak  # noqa: E402
+from dpdrot.params import ETA_S, KT, R_COLLOID, colloid_volume, value  # noqa: E402
+from dpdrot.stats import group_diffusion  # noqa: E402
+from dpdrot.structure import carnahan_starling_contact, first_peak, unwrap  # noqa: E402
+
+D0 = KT / (6 * np.pi * ETA_S * R_COLLOID)
+
+
+def long_time_diffusion(path, frame_time):
+    """(D_L, its SE) of the colloid centres of a dump (see the module docstring)."""
+    x = read_dump_frames(path, ["x", "y", "z"])
+    lag = max(2, int(0.4 * (len(x) - 1)))
+    return group_diffusion(unwrap(x, read_dump_box(path)), frame_time, lag,
+                           fit_from=0.5 * lag * frame_time)
+
+
+def frame_time(path):
+    """Time units between a dump's frames (its first two timesteps at the production dt)."""
+    steps = re.findall(r"ITEM: TIMESTEP\n(\d+)", path.read_text())
+    return (int(steps[1]) - int(steps[0])) * value("dt_production")
 
 
 def measure(path, nbins_per_R=20, nblocks=5):
@@ -37,7 +59,7 @@ def main(run_dir=".", mode="quick"):
     fig = Figure(run, "fig03", "Figure 3: colloid g(r) in equilibrium; first peak against "
                  "Carnahan-Starling contact")
     ax = fig.axes(figsize=(5.5, 4))
-    rows, summary = [], []
+    rows, summary, diffusion = [], [], []
     for k, path in enumerate(dumps):
         phi, x, g, block_peaks = measure(path)
         r_peak, g_peak = first_peak(x, g, r_min=1.5, window=0.3)
@@ -48,6 +70,10 @@ def main(run_dir=".", mode="quick"):
                 f" frames) at r/R = {r_peak:.2f}; CS contact {g_cs:.2f} (ratio"
                 f" {g_peak / g_cs:.2f} +- {peak_se / g_cs:.2f}); max g below r/R = 1.8:"
                 f" {inside:.3f}")
+        d_l, d_se = long_time_diffusion(path, frame_time(path))
+        fig.say(f"phi = {phi:.3f}: long-time self-diffusion D_L / D0 = {d_l / D0:.3f} +- "
+                f"{d_se / D0:.3f}; R^2 / (6 D_L) = {R_COLLOID**2 / (6 * d_l):.0f} time units")
+        diffusion.append((phi, d_l, d_se, d_l / D0, d_se / D0, R_COLLOID**2 / (6 * d_l)))
         summary.append((phi, r_peak, g_peak, g_cs, inside))
         ax.plot(x, g + 1.0 * k, label=f"phi = {phi:.2f}" + (" (+%d)" % k if k else ""))
         rows += [(phi, xi, gi) for xi, gi in zip(x, g)]
@@ -60,6 +86,8 @@ def main(run_dir=".", mode="quick"):
     fig.say(f"paper: hard-sphere type, no clustering, peaks grow with phi: first peak "
             f"{'grows' if rising else 'does NOT grow'} with phi")
     fig.save(["phi", "r_over_R", "g"], rows, fmt=[".4f", ".4f", ".5f"])
+    fig.table("diffusion", ["phi", "D_L", "D_L_se", "D_L_over_D0", "D_L_over_D0_se",
+                            "relaxation_time"], diffusion)
     return summary
 
 

@@ -11,10 +11,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from dpdrot import block_average, ratio_error, read_ave_time  # noqa: E402
+from dpdrot import ratio_error  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.params import R_COLLOID, R_HYDRO, R_HYDRO_SE  # noqa: E402
-from dpdrot.rheology import EMPIRICAL, PHI_M, bicerano, lees_edwards_viscosity  # noqa: E402
+from dpdrot.rheology import EMPIRICAL, PHI_M, bicerano, lees_edwards_cases  # noqa: E402
 
 LABELS = {"rot": "DPD-ROT (rotation, calibrated set)", "std": "standard DPD (gammaS = 0)",
           "frozen": "colloid spins frozen (gammaS kept)",
@@ -25,32 +25,9 @@ MARKERS = {"rot": "o", "std": "s", "frozen": "^", "colloid-std": "D"}
 SOLVENT_SERIES = {"frozen": "rot", "colloid-std": "rot"}
 
 
-def read_cases(run):
-    cases = []
-    for line in (run / "cases.txt").read_text().split("\n"):
-        if not line.strip():
-            continue
-        series, phi, phi_actual, Pe, gdot, dt, L, nc, name = line.split()
-        names, data = read_ave_time(run / name)
-        col = {n: k for k, n in enumerate(names)}
-        # p_yx, the momentum flux (records made before compute pressure/rot have p_xy only,
-        # equal to it on average with free spins)
-        flux = "c_p[7]" if "c_p[7]" in col else "c_p[4]"
-        eta, eta_se = lees_edwards_viscosity(data[:, col[flux]], float(gdot))
-        # p_xy - p_yx: the mean torque density (zero within error unless spins are held)
-        asym = (block_average(data[:, col["c_p[4]"]] - data[:, col["c_p[7]"]], 10)
-                if "c_p[7]" in col else None)
-        t_sol = block_average(data[:, col["c_tsol"]], 10)
-        t_col = block_average(data[:, col["c_tcol"]], 10) if int(nc) else None
-        cases.append(dict(series=series, phi=float(phi_actual), Pe=float(Pe), gdot=float(gdot),
-                          dt=float(dt), L=float(L), nc=int(nc), eta=eta, eta_se=eta_se,
-                          time=data.shape[0], t_sol=t_sol, t_col=t_col, asym=asym))
-    return cases
-
-
 def main(run_dir=".", mode="quick"):
     run = Path(run_dir)
-    cases = read_cases(run)
+    cases = lees_edwards_cases(run)
     solvent = [c for c in cases if c["nc"] == 0]
     if not solvent:
         raise SystemExit("fig04: no solvent case (phi = 0) in cases.txt")

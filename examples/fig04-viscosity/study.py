@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import math
 import sys
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -33,7 +32,7 @@ sys.path.insert(0, str(HERE))
 from analyze import main as analyze  # noqa: E402
 from dpdrot.params import ETA_S, ETA_S_STANDARD, KT, R_COLLOID, value  # noqa: E402
 from dpdrot.rheology import bicerano  # noqa: E402
-from dpdrot.runner import run_resumable  # noqa: E402
+from dpdrot.study import figure_study, viscosity_run_length  # noqa: E402
 
 DT = value("dt_production")
 D0 = KT / (6 * math.pi * ETA_S * R_COLLOID)
@@ -42,13 +41,9 @@ D0 = KT / (6 * math.pi * ETA_S * R_COLLOID)
 PE = {0.0: 5, 0.05: 5, 0.1: 2, 0.2: 2, 0.3: 1, 0.4: 1, 0.5: 0.5, 0.6: 0.5}
 
 
-def run_length(phi, Pe, L, eps, eta_s=ETA_S, t_min=100.0, t_max=2000.0):
-    """Time units for a relative error eps of the viscosity (the stress-fluctuation
-    estimate), between t_min and t_max."""
-    gdot = Pe * D0 / R_COLLOID**2
-    eta = eta_s * float(bicerano(phi))
-    t = 2 * KT / (eta * L**3 * eps**2 * gdot**2)
-    return float(min(max(t, t_min), t_max))
+def run_length(phi, Pe, L, eps, eta_s=ETA_S):
+    """Time units for a relative error eps of the viscosity, eta guessed from Bicerano."""
+    return viscosity_run_length(eta_s * float(bicerano(phi)), L**3, Pe * D0 / R_COLLOID**2, eps)
 
 
 def case(series, phi, Pe=None, L=10, eps=0.03):
@@ -86,33 +81,10 @@ def tag(c):
     return f"{c['series']}_phi{c['phi']:g}_Pe{c['Pe']:g}_dt{c['dt']:g}_L{c['L']:g}"
 
 
-def run_case(out, c):
-    path = out / tag(c)
-    run_resumable(HERE / "in.fig04", path, mode="full", **c)
-    return path
-
-
 def main(plan_name="readings", workers="2", out_dir=None):
-    out = Path(out_dir or REPO / f"build/examples/fig04-{plan_name}")
-    out.mkdir(parents=True, exist_ok=True)
-    cases = plan(plan_name)
-    for c in cases:
-        print(f"  {tag(c)}: {c['time']} time units after {c['equil']}")
-    if int(workers) > 0:
-        with ThreadPoolExecutor(int(workers)) as pool:
-            for job in [pool.submit(run_case, out, c) for c in cases]:
-                try:
-                    job.result()
-                except Exception as err:     # a failed case is reported, the others go on
-                    print(f"study: a case failed: {err}")
-    # the lines of every finished case, each stress file with its folder, for analyze.py
-    lines = []
-    for path in sorted(p.parent for p in out.glob("*/done")):
-        for line in (path / "cases.txt").read_text().splitlines():
-            words = line.split()
-            lines.append(" ".join(words[:-1] + [f"{path.name}/{words[-1]}"]))
-    (out / "cases.txt").write_text("\n".join(lines) + "\n")
-    analyze(out, "full")
+    figure_study(HERE / "in.fig04", plan(plan_name),
+                 Path(out_dir or REPO / f"build/examples/fig04-{plan_name}"), tag, int(workers),
+                 analyze)
 
 
 if __name__ == "__main__":

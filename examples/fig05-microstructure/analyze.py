@@ -26,8 +26,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from dpdrot import (BlockStats, correlated_mean, ratio_error, read_ave_time, read_dump_cells,  # noqa: E402
-                    read_dump_frames)
+from dpdrot import (combine_replicas, correlated_mean, ratio_error, read_ave_time,  # noqa: E402
+                    read_dump_cells, read_dump_frames)
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.params import R_COLLOID  # noqa: E402
 from dpdrot.structure import contact_angles, plane_pair_distribution, sector_pair_density  # noqa: E402
@@ -72,17 +72,6 @@ def replica_numbers(frames, boxes):
     return out
 
 
-def combine(runs):
-    """One value of a Pe from its replicas' means: their mean, and as its error the spread
-    of the replicas when there are three or more (independent starts: valid however slowly
-    the structure relaxes), else the runs' own correlated errors (valid when each run
-    holds many independent samples, printed)."""
-    means = np.array([r.mean for r in runs])
-    within = np.sqrt(sum(r.sem**2 for r in runs)) / len(runs)
-    se = max(means.std(ddof=1) / np.sqrt(len(runs)), within) if len(runs) >= 3 else within
-    return BlockStats(float(means.mean()), float(se), sum(r.nblocks for r in runs))
-
-
 def main(run_dir=".", mode="quick"):
     run = Path(run_dir)
     cases = read_cases(run)
@@ -101,11 +90,11 @@ def main(run_dir=".", mode="quick"):
             names, temps = read_ave_time(run / f"temps_{tag}.dat")
             t_sol.append(correlated_mean(temps[:, names.index("c_tsol")]))
             t_col.append(correlated_mean(temps[:, names.index("c_tcol")]))
-        n = {k: combine([r[k] for r in per_run]) for k in per_run[0]}
+        n = {k: combine_replicas([r[k] for r in per_run]) for k in per_run[0]}
         ratio, ratio_se = ratio_error(n["g_comp"].mean, n["g_comp"].sem,
                                       n["g_ext"].mean, n["g_ext"].sem)
         c.update(n, ratio=(ratio, ratio_se))
-        t_sol, t_col = combine(t_sol), combine(t_col)
+        t_sol, t_col = combine_replicas(t_sol), combine_replicas(t_col)
         fig.say(f"Pe = {c['Pe']:g} (gdot {c['gdot']:.4g}, phi {np.mean(c['phi']):.3f}, L"
                 f" {c['L']:g}, {len(c['tags'])} replicas, {len(frames)} frames): T_sol {t_sol},"
                 f" T_col {t_col}")

@@ -24,10 +24,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from dpdrot import block_average, read_ave_time, read_dump_cells, read_dump_frames  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.params import R_COLLOID  # noqa: E402
-from dpdrot.structure import (bond_order, bond_order_random, find_strings, hexatic_order,  # noqa: E402
-                              plane_pair_distribution, rdf)
+from dpdrot.structure import (BOND_CUT, bond_order, bond_order_random,  # noqa: E402
+                              find_strings, hexatic_order, plane_pair_distribution, rdf)
 
-BOND_CUT = 2.8        # bonds of Q6: the first minimum of g(r), in R (doc/structure.md)
 PLANES = (("xy", "flow (x,y)"), ("xz", "shear (x,z)"), ("yz", "neutral (y,z)"))
 
 

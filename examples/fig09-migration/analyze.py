@@ -14,6 +14,8 @@ the check of that symmetry. Per case:
     parabola); the zero-shear viscosity of the centre fit (flow.centre_fit);
   - the flow numbers: Pe = (v_max / (H/2)) R^2 / D0, Reynolds rho v_max H / eta and Mach
     v_max / c_s (c_s of the solvent's Groot-Warren equation of state).
+  - the stress across the channel (compute stress/rot/atom summed per slab): S_yx against
+    the force balance's rho g (H/2 - s), and N1(s), N2(s) (fig10_stress.csv).
 Writes fig09.png + fig09.csv (phi(s) / phi_bulk of every suspension), fig10.png + fig10.csv
 (velocity profiles and their parabolas) and fig11.png + fig11.csv (the centre/edge ratio
 against Pe). Errors come from the output blocks of the second half of each run."""
@@ -26,7 +28,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from dpdrot import (centre_fit, fold_halves, mean_sem, read_ave_chunk,  # noqa: E402
-                    rpf_viscosity, sphere_volume_fraction)
+                    rpf_shear_stress, rpf_viscosity, slab_stress, sphere_volume_fraction)
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.params import ETA_S, KT, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
 from dpdrot.solvent import groot_warren_sound_speed  # noqa: E402
@@ -45,9 +47,16 @@ def read_cases(run):
     return cases
 
 
+def case_file(run, kind, case):
+    """A case's output file: <kind>_<tag>.dat in the run folder, or in its own folder when
+    the tag is folder/tag (the cases.txt of study.py)."""
+    folder, _, tag = case["tag"].rpartition("/")
+    return run / folder / f"{kind}_{tag}.dat"
+
+
 def chunks(run, species, case):
     """(y, number density per block, u_x per block) of one species."""
-    _, names, data = read_ave_chunk(run / f"{species}_{case['tag']}.dat")
+    _, names, data = read_ave_chunk(case_file(run, species, case))
     col = {n: k for k, n in enumerate(names)}
     return data[0, :, col["Coord1"]], data[:, :, col["density/number"]], data[:, :, col["vx"]]
 
@@ -93,6 +102,22 @@ def measure(run, c):
                  ratio=mean_sem(late_ratio), bulk=bulk)
         c["eta0"] = centre_fit(s, v, centre=c["H"] / 2, halfwidth=c["H"] / 4,
                                rho=MASS_DENSITY, g=c["accel"])[0]
+    stress_file = case_file(run, "stress", c)
+    if stress_file.exists():
+        # the measured momentum flux against the force balance's, and N1, N2 across the
+        # channel (even in s: N does not change sign with the flow direction)
+        _, names, frames = read_ave_chunk(stress_file)
+        S = slab_stress(names, frames, c["W"] ** 2 * height / frames.shape[1])
+        imposed = rpf_shear_stress(y, height, MASS_DENSITY, c["accel"], signed=True)
+        c["stress_ratio"] = mean_sem([np.sum(b * imposed) / np.sum(imposed**2)
+                                      for b in S["yx"][late]])
+        c["S_yx"] = folded(y, S["yx"][late] * np.sign(imposed), height, +1)[1:3]
+        c["N1_s"] = folded(y, S["N1"][late], height, +1)[1:3]
+        c["N2_s"] = folded(y, S["N2"][late], height, +1)[1:3]
+        c["S_imposed"] = np.abs(imposed[: len(s)])
+        # channel means per block (the slabs of one block are correlated: the box's modes)
+        c["N1_mean"] = mean_sem(S["N1"][late].mean(axis=1))
+        c["N2_mean"] = mean_sem(S["N2"][late].mean(axis=1))
     eta = c.get("eta0", fit.eta)
     c["Re"] = MASS_DENSITY * vmax * c["H"] / eta
     c["Ma"] = vmax / groot_warren_sound_speed()
@@ -111,7 +136,7 @@ def main(run_dir=".", mode="quick"):
     fig11 = Figure(run, "fig11", "Figure 11: migration against Pe (centre/edge volume"
                    " fraction ratio)")
     ax11 = fig11.axes(figsize=(5.5, 4))
-    rows9, rows10, rows11 = [], [], []
+    rows9, rows10, rows11, stress_rows = [], [], [], []
     for c in cases:
         label = f"phi {c['phi']:.2f}, accel {c['accel']:g}"
         fig10.say(f"{label} (W {c['W']:g}, H {c['H']:g}): v_max {c['v'].max():.3f}, Pe"
@@ -124,11 +149,20 @@ def main(run_dir=".", mode="quick"):
         ax10.plot(c["s"], parabola, "--", lw=0.8)
         rows10 += [(c["phi"], c["accel"], si, vi, ei, pi)
                    for si, vi, ei, pi in zip(c["s"], c["v"], c["v_se"], parabola)]
+        if "stress_ratio" in c:
+            k, k_se = c["stress_ratio"]
+            fig10.say(f"{label}: measured S_yx (compute stress/rot/atom per slab) / the force "
+                      f"balance's rho g (H/2 - s) = {k:.4f} +- {k_se:.4f} ({(k - 1) / k_se:+.1f} SE "
+                      f"from 1); channel-mean N1 = {c['N1_mean'][0]:+.4f} +- "
+                      f"{c['N1_mean'][1]:.4f}, N2 = {c['N2_mean'][0]:+.4f} +- {c['N2_mean'][1]:.4f}")
+            stress_rows += [(c["phi"], c["accel"], si, a, b, imp, n1, n1e, n2, n2e)
+                            for si, a, b, imp, n1, n1e, n2, n2e in
+                            zip(c["s"], *c["S_yx"], c["S_imposed"], *c["N1_s"], *c["N2_s"])]
         if c["phi"] == 0:
             fig10.compare(f"solvent viscosity from its parabola ({label})", c["fit"].eta,
                           target=ETA_S, se=c["eta_se"], what="eta_s of the set")
             rows11.append((0.0, c["accel"], c["Pe"], np.nan, np.nan, c["bluntness"], c["Ma"],
-                           c["fit"].eta, c["eta_se"]))
+                           c["fit"].eta, c["eta_se"], *c.get("stress_ratio", (np.nan, np.nan))))
             continue
         fig9.say(f"{label}: centre/edge phi ratio {c['ratio'][0]:.3f} +- {c['ratio'][1]:.3f}"
                  f" over the second half; by quarter of the run "
@@ -139,7 +173,7 @@ def main(run_dir=".", mode="quick"):
         rows9 += [(c["phi"], c["accel"], c["Pe"], si / c["H"], p, e)
                   for si, p, e in zip(c["s"], c["phi_s"], c["phi_se"])]
         rows11.append((c["phi"], c["accel"], c["Pe"], *c["ratio"], c["bluntness"], c["Ma"],
-                       c["eta0"], np.nan))
+                       c["eta0"], np.nan, *c.get("stress_ratio", (np.nan, np.nan))))
         ax11.errorbar([c["Pe"]], [c["ratio"][0]], yerr=[c["ratio"][1]], fmt="o", label=label)
     suspensions = [c for c in cases if c["phi"] > 0]
     for c in suspensions:
@@ -162,9 +196,12 @@ def main(run_dir=".", mode="quick"):
               fmt=[".4f", "g", ".3f", ".4f", ".4f", ".4f"])
     fig10.save(["phi", "accel", "s", "u_x", "se", "parabola"], rows10,
                fmt=[".4f", "g", ".4f", ".5f", ".5f", ".5f"])
+    if stress_rows:
+        fig10.table("stress", ["phi", "accel", "s", "S_yx", "S_yx_se", "S_yx_imposed", "N1",
+                               "N1_se", "N2", "N2_se"], stress_rows)
     fig11.save(["phi", "accel", "Pe", "centre_edge", "centre_edge_se", "bluntness", "Ma",
-                "eta", "eta_se"], rows11,
-               fmt=[".4f", "g", ".3f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f"])
+                "eta", "eta_se", "stress_balance", "stress_balance_se"], rows11,
+               fmt=[".4f", "g", ".3f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f"])
     return cases
 
 

@@ -6,16 +6,17 @@
   structure  g(r), plane g, Q6, contact angles, strings and psi6 (any periodic box)
   flow       reverse Poiseuille, velocity profiles    rheology  Lees-Edwards viscosity, eqs 14-17
   hydro      single-sphere references               solvent   solvent viscosity and diffusion
+  study      recorded studies: one resumable LAMMPS process per case of a deck
   figure     the examples' figure recipe (Agg, PNG + CSV, printed comparison)"""
 
 from .runner import Build, LammpsError, run_deck  # noqa: F401
 from .readers import (loop_times, parse_thermo, read_ave_chunk, read_ave_time,  # noqa: F401
                       read_csv, read_dump_box, read_dump_cells, read_dump_frames,
                       read_last_dump, read_pair_table)
-from .stats import (BlockStats, block_average, correlated_mean, diffusion_coefficient, mean_sem,  # noqa: F401
-                    msd_multi_origin, ratio_error)
+from .stats import (BlockStats, block_average, combine_replicas, correlated_mean,  # noqa: F401
+                    diffusion_coefficient, mean_sem, msd_multi_origin, ratio_error)
 from .structure import rdf  # noqa: F401
 from .flow import (Banding, Profile, RPFFit, centre_fit, chunk_profile, fold_halves,  # noqa: F401
                    lees_edwards_banding, local_shear_rate, local_viscosity, rpf_shear_stress,
-                   rpf_viscosity, shear_rate_profile, sphere_volume_fraction, velocity_profile)
+                   rpf_viscosity, shear_rate_profile, slab_stress, sphere_volume_fraction, velocity_profile)
 from .rheology import lees_edwards_viscosity  # noqa: F401

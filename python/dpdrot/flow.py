@@ -55,11 +55,30 @@ def centre_fit(y, v, centre: float, halfwidth: float, rho: float, g: float, orde
     return float(-rho * g / (2.0 * coef[1])), float(coef[0])
 
 
-def rpf_shear_stress(y, box_height: float, rho: float, g: float):
-    """Imposed shear stress |S_xy| = rho g |H/2 - s| at distance s from a half's edge."""
+def rpf_shear_stress(y, box_height: float, rho: float, g: float, signed: bool = False):
+    """Imposed shear stress |S_xy| = rho g |H/2 - s| at distance s from a half's edge; with
+    signed, S_yx itself (the x-momentum flux across planes of constant y that the body
+    force +g below y = H and -g above requires in steady state: +rho g (H/2 - s) in the
+    first half, -rho g (H/2 - s) in the second)."""
+    y = np.asarray(y, dtype=float)
     H = 0.5 * box_height
-    s = np.mod(np.asarray(y, dtype=float), H)
+    s = np.mod(y, H)
+    if signed:
+        return np.where(np.mod(y, box_height) < H, 1.0, -1.0) * rho * g * (0.5 * H - s)
     return rho * g * np.abs(0.5 * H - s)
+
+
+def slab_stress(names, frames, slab_volume: float) -> dict:
+    """The stress components of slabs from a `fix ave/time mode vector` file of `compute
+    reduce/chunk sum` over the nine columns of compute stress/rot/atom (stress times
+    volume; names like c_x[k] in the order xx yy zz xy yx of the fig09 deck): a dict
+    component -> array (outputs, slabs) of stress, and N1 = S_xx - S_yy, N2 = S_yy - S_zz."""
+    order = ("xx", "yy", "zz", "xy", "yx")
+    cols = [k for k, n in enumerate(names) if n != "Row"]
+    out = {c: frames[:, :, k] / slab_volume for c, k in zip(order, cols)}
+    out["N1"] = out["xx"] - out["yy"]
+    out["N2"] = out["yy"] - out["zz"]
+    return out
 
 
 def local_shear_rate(y, v, spacing: float):

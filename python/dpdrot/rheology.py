@@ -1,9 +1,12 @@
 """Empirical zero-shear relative viscosities of hard-sphere suspensions (the paper's
 eqs 14-17, maximum packing phi_m = 0.65) and the Lees-Edwards viscosity estimate."""
 
+from pathlib import Path
+
 import numpy as np
 
-from .stats import block_average
+from .readers import read_ave_time
+from .stats import BlockStats, block_average, correlated_mean
 
 PHI_M = 0.65
 
@@ -32,12 +35,96 @@ EMPIRICAL = {"Batchelor": batchelor, "Eilers": eilers, "Krieger-Dougherty": krie
              "Bicerano": bicerano}
 
 
+def stress_mean(series, nblocks: int = 20) -> BlockStats:
+    """Mean of a series of stress samples (per-time-unit means of every step) with the
+    larger of two standard errors: nblocks contiguous blocks (fewer for a series shorter
+    than 5 nblocks samples), and the integrated autocorrelation time (a dense suspension's
+    stress can stay correlated longer than a block: structural relaxation takes R^2/D0 = 64
+    time units at rest)."""
+    x = np.asarray(series, dtype=float).ravel()
+    nblocks = max(2, min(nblocks, x.size // 5))
+    blocks, tau = block_average(x, nblocks), correlated_mean(x)
+    return BlockStats(blocks.mean, max(blocks.sem, tau.sem), min(nblocks, tau.nblocks))
+
+
 def lees_edwards_viscosity(pxy, shear_rate, nblocks=20):
-    """eta = -<P_xy> / shear rate (LAMMPS's pressure is minus the stress) with its block
-    standard error, from a series of P_xy samples (a Lees-Edwards run's c_p[4] thermo column
-    or fix ave/time output, see decks.lees_edwards). The one Lees-Edwards viscosity of the
+    """eta = -<P_xy> / shear rate (LAMMPS's pressure is minus the stress) with its standard
+    error (stress_mean), from a series of P_xy samples (a Lees-Edwards run's c_p[4] thermo
+    column or fix ave/time output, see decks.lees_edwards). The one Lees-Edwards viscosity of the
     package. LAMMPS's xy component is sum r_x F_y: it is the momentum flux only when the
     pair virial is symmetric on average (spins free); compute pressure/rot's 7th component
     p_yx (sum r_y F_x) is the momentum flux always."""
-    s = block_average(-np.asarray(pxy, dtype=float) / shear_rate, nblocks)
+    s = stress_mean(-np.asarray(pxy, dtype=float) / shear_rate, nblocks)
     return s.mean, s.sem
+
+
+def normal_stress_differences(pxx, pyy, pzz) -> tuple[BlockStats, BlockStats]:
+    """N1 = S_xx - S_yy and N2 = S_yy - S_zz (S = -p; flow x, gradient y, vorticity z) from
+    series of the pressure tensor's diagonal, each with its standard error (stress_mean).
+    The diagonal is symmetric whatever the torques."""
+    pxx, pyy, pzz = (np.asarray(a, dtype=float) for a in (pxx, pyy, pzz))
+    return stress_mean(pyy - pxx), stress_mean(pzz - pyy)
+
+
+def lees_edwards_cases(run) -> list[dict]:
+    """The cases of a Lees-Edwards study (the lines of run/cases.txt written by
+    examples/common/couette_stress.lmp: series phi phi_actual Pe gdot dt L Nc stress-file),
+    each read and reduced: eta (from p_yx, the momentum flux; p_xy in records made before
+    compute pressure/rot) and its series (eta_series, one sample per output line), the mean
+    torque density p_xy - p_yx, N1 and N2 where the diagonal was recorded, and the solvent
+    and colloid temperatures."""
+    run = Path(run)
+    cases = []
+    for line in (run / "cases.txt").read_text().splitlines():
+        if not line.strip():
+            continue
+        series, phi, phi_actual, Pe, gdot, dt, L, nc, name = line.split()
+        names, data = read_ave_time(run / name)
+        col = {n: data[:, k] for k, n in enumerate(names)}
+        flux = col.get("c_p[7]", col["c_p[4]"])
+        eta, eta_se = lees_edwards_viscosity(flux, float(gdot))
+        case = dict(path=run / name, series=series, phi=float(phi_actual), Pe=float(Pe), gdot=float(gdot),
+                    dt=float(dt), L=float(L), nc=int(nc), eta=eta, eta_se=eta_se,
+                    time=data.shape[0], eta_series=-flux / float(gdot), t_sol=block_average(col["c_tsol"], 10),
+                    t_col=block_average(col["c_tcol"], 10) if int(nc) else None,
+                    asym=(block_average(col["c_p[4]"] - col["c_p[7]"], 10)
+                          if "c_p[7]" in col else None), N1=None, N2=None)
+        if "c_p[1]" in col:
+            case["N1"], case["N2"] = normal_stress_differences(col["c_p[1]"], col["c_p[2]"],
+                                                               col["c_p[3]"])
+        cases.append(case)
+    return cases
+
+
+def cross_fit(pe, eta_r, se):
+    """Cross's law eta_r(Pe) = eta_inf + (eta_0 - eta_inf) / (1 + (Pe / Pe_c)^m), weighted
+    least squares on the points' standard errors (absolute), Pe_c bounded to a decade
+    beyond the data and m to [0.2, 3]. Returns (params, standard errors) in the order
+    eta_0, eta_inf, Pe_c, m, or None when fewer than five points. eta_0 is a measurement
+    only when the data reach the plateau (the two lowest Pe agree within their errors);
+    otherwise it is an extrapolation."""
+    from scipy.optimize import curve_fit
+    pe, eta_r, se = (np.asarray(a, dtype=float) for a in (pe, eta_r, se))
+    if pe.size < 5:
+        return None
+
+    def law(x, eta0, eta_inf, log_pc, m):
+        return eta_inf + (eta0 - eta_inf) / (1 + (x / np.exp(log_pc)) ** m)
+
+    start = (eta_r.max(), eta_r.min(), np.log(np.median(pe)), 1.0)
+    bounds = ([0, 0, np.log(pe.min() / 10), 0.2], [np.inf, np.inf, np.log(pe.max() * 10), 3])
+    popt, cov = curve_fit(law, pe, eta_r, p0=start, sigma=se, absolute_sigma=True,
+                          bounds=bounds, max_nfev=20000)
+    err = np.sqrt(np.diag(cov))
+    params = np.array([popt[0], popt[1], np.exp(popt[2]), popt[3]])
+    errors = np.array([err[0], err[1], np.exp(popt[2]) * err[2], err[3]])
+    return params, errors
+
+
+def steady_state_drift(series, parts: int = 4):
+    """The drift of a stress series: the mean of its last 1/parts minus that of its first,
+    with the standard error of the difference (stress_mean of each part). A drift beyond
+    3 SE means the run has not reached its steady state."""
+    chunks = np.array_split(np.asarray(series, dtype=float), parts)
+    first, last = stress_mean(chunks[0], 5), stress_mean(chunks[-1], 5)
+    return last.mean - first.mean, float(np.hypot(first.sem, last.sem))

@@ -66,6 +66,18 @@ def correlated_mean(series, window: float = 5.0) -> BlockStats:
                       int(n / (2 * tau_int)))
 
 
+def combine_replicas(runs) -> BlockStats:
+    """One value from independent replicas' BlockStats: their mean, and as its error the
+    spread of the replicas when there are three or more (independent starts: valid however
+    slowly the system relaxes), never below the runs' own combined error; with fewer,
+    the runs' own combined error alone (valid when each run holds many independent
+    samples)."""
+    means = np.array([r.mean for r in runs])
+    within = np.sqrt(sum(r.sem**2 for r in runs)) / len(runs)
+    se = max(means.std(ddof=1) / np.sqrt(len(runs)), within) if len(runs) >= 3 else within
+    return BlockStats(float(means.mean()), float(se), sum(r.nblocks for r in runs))
+
+
 def mean_sem(samples, axis=None):
     """(mean, standard error of the mean) of independent samples (along axis, or of all)."""
     x = np.asarray(samples, dtype=float)

@@ -24,6 +24,11 @@ from scipy.special import gammaln, lpmv
 from .params import R_COLLOID
 
 
+# the bonds of colloid bond order (Q6): pairs closer than the first minimum of g(r), in units
+# of R (doc/structure.md)
+BOND_CUT = 2.8
+
+
 @dataclass(frozen=True)
 class Cell:
     """A periodic LAMMPS box: edge lengths (lx, ly, lz), tilts (xy, xz, yz), lower corner.
@@ -67,6 +72,19 @@ class Cell:
         if np.any(h[keep, axis] != 0.0):
             raise ValueError(f"the box tilt couples axis {axis} to the plane {keep}")
         return h[np.ix_(keep, keep)], np.asarray(self.lo, dtype=float)[keep]
+
+
+def unwrap(frames, box):
+    """Unwrapped trajectories (frames, particles, 3) from wrapped positions in an
+    orthogonal periodic box of the given lengths: each step's displacement taken to its
+    nearest image (valid while no particle moves half a box between frames), with the
+    group's mean displacement removed (the centre-of-mass drift of a subset)."""
+    x = np.asarray(frames, dtype=float)
+    box = np.asarray(box, dtype=float)
+    d = np.diff(x, axis=0)
+    d -= box * np.round(d / box)
+    u = np.concatenate([x[:1], x[:1] + np.cumsum(d, axis=0)])
+    return u - (u.mean(axis=1, keepdims=True) - u[:1].mean(axis=1, keepdims=True))
 
 
 def cells(box, nframes: int) -> list:
@@ -399,7 +417,7 @@ class Disorder:
                                           cos4.cos4[1], self.min_distance, self.close_pairs))
 
 
-def disorder(frames, box, radius: float = R_COLLOID, bond_cut: float = 2.8) -> Disorder:
+def disorder(frames, box, radius: float = R_COLLOID, bond_cut: float = BOND_CUT) -> Disorder:
     """Disorder measures of independent configurations (e.g. builds with different
     seeds): the global Q6 (bonds within bond_cut x R, the first minimum of g(r)) over its
     value for independent bonds, and the contact angles in the flow plane and in all

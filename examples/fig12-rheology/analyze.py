@@ -1,0 +1,303 @@
+#!/usr/bin/python3
+"""Figures 12-14 (Couette series): the relative viscosity against Pe at phi = 0.3 and 0.5
+(fig12, with a Cross fit giving eta0_r), the normalised normal-stress coefficients
+Psi1/Psi01 and Psi2/Psi02 against lambda0 gdot, lambda0 = Psi01 / (2 eta0_r eta_s) (fig13),
+and N1, N2 in units of eta_s gdot against Pe (fig14). eta from p_yx, N1 = S_xx - S_yy and
+N2 = S_yy - S_zz from the diagonal (dpdrot.rheology.lees_edwards_cases); eta_r = eta /
+eta(solvent case of the run). Prints the paper's claims and Stokesian dynamics' signs
+against the measured values; a sign or plateau is called only beyond 3 SE."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from dpdrot import (BlockStats, combine_replicas, ratio_error, read_dump_cells,  # noqa: E402
+                    read_dump_frames)
+from dpdrot.figure import Figure, arguments  # noqa: E402
+from dpdrot.rheology import (bicerano, cross_fit, lees_edwards_cases,  # noqa: E402
+                             steady_state_drift)
+
+from dpdrot.params import R_COLLOID  # noqa: E402
+from dpdrot.structure import BOND_CUT, bond_order, bond_order_random, find_strings  # noqa: E402
+
+# the zero-shear plateau of the normal-stress coefficients: the points at or below this Pe
+PE_PLATEAU = 1.0
+MARKERS = {0.3: "o", 0.5: "s"}
+
+
+def sign_word(mean, se):
+    if abs(mean) < 3 * se:
+        return "undecided"
+    return "> 0" if mean > 0 else "< 0"
+
+
+def weighted_mean(values, errors):
+    w = 1 / np.asarray(errors, dtype=float) ** 2
+    return float(np.sum(w * values) / np.sum(w)), float(1 / np.sqrt(np.sum(w)))
+
+
+def end_state(case):
+    """The structure of a case's final frame (final_<tag>.dump beside its stress file),
+    or None: the fractions of colloids in strings along x (the flow) and along z (the
+    isotropic reference), and the global Q6 over its value for as many random bonds."""
+    dump = case["path"].parent / case["path"].name.replace("stress_", "final_", 1).replace(
+        ".dat", ".dump")
+    if not dump.exists():
+        return None
+    x = read_dump_frames(dump, ["x", "y", "z"])[-1]
+    cell = read_dump_cells(dump)[-1]
+    q6, bonds = bond_order(x, cell, BOND_CUT * R_COLLOID)
+    return (find_strings(x, cell, axis=0).fraction, find_strings(x, cell, axis=2).fraction,
+            q6 / bond_order_random(bonds)[0])
+
+
+def reduce(run):
+    cases = lees_edwards_cases(run)
+    solvent = [c for c in cases if c["nc"] == 0]
+    if not solvent:
+        raise SystemExit("fig12: no solvent case (phi = 0) in cases.txt")
+    sol = solvent[0]
+    rows = []
+    for c in cases:
+        if c["nc"] == 0 and c is not sol:
+            continue
+        c["eta_r"], c["eta_r_se"] = ((1.0, 0.0) if c is sol else
+                                     ratio_error(c["eta"], c["eta_se"], sol["eta"], sol["eta_se"]))
+        scale = sol["eta"] * c["gdot"]
+        for k in ("N1", "N2"):
+            c[k + "_r"], c[k + "_r_se"] = c[k].mean / scale, c[k].sem / scale
+            c["Psi" + k[1]], c["Psi" + k[1] + "_se"] = (c[k].mean / c["gdot"] ** 2,
+                                                       c[k].sem / c["gdot"] ** 2)
+        c["phi_nominal"] = round(c["phi"], 1)
+        c["drift"], c["drift_se"] = steady_state_drift(c["eta_series"] / sol["eta"])
+        if c is not sol:
+            rows.append(c)
+    # replicas (independent builds of one phi, Pe, dt) combine into one point
+    groups = {}
+    for c in rows:
+        groups.setdefault((c["phi_nominal"], c["Pe"], c["dt"]), []).append(c)
+    rows = [reps[0] if len(reps) == 1 else merge_replicas(reps) for reps in groups.values()]
+    rows.sort(key=lambda c: (c["phi_nominal"], c["dt"], c["Pe"]))
+    return sol, rows
+
+
+def merge_replicas(reps):
+    """One case from independent replicas: each number's mean over them, with the error of
+    stats.combine_replicas (the replicas' spread from three on, never below their own)."""
+    merged = dict(reps[0], replicas=reps, time=sum(r["time"] for r in reps))
+    for k in ("eta_r", "N1_r", "N2_r", "Psi1", "Psi2", "drift"):
+        s = combine_replicas([BlockStats(r[k], r[k + "_se"], 1) for r in reps])
+        merged[k], merged[k + "_se"] = s.mean, s.sem
+    for k in ("t_sol", "t_col"):
+        merged[k] = combine_replicas([r[k] for r in reps])
+    return merged
+
+
+def main(run_dir=".", mode="quick"):
+    run = Path(run_dir)
+    sol, rows = reduce(run)
+    # each (phi, Pe) at its smallest step (the step checks at high Pe are the better
+    # points); the other steps are compared with it below
+    best = {}
+    for c in rows:
+        key = (c["phi_nominal"], c["Pe"])
+        if key not in best or c["dt"] < best[key]["dt"]:
+            best[key] = c
+    main_rows = sorted(best.values(), key=lambda c: (c["phi_nominal"], c["Pe"]))
+    phis = sorted({c["phi_nominal"] for c in rows})
+
+    # fig12: shear thinning
+    fig = Figure(run, "fig12", "Figure 12: relative viscosity against Pe (Lees-Edwards Couette)")
+    fig.say(f"solvent eta_s = {sol['eta']:.3f} +- {sol['eta_se']:.3f} (Pe {sol['Pe']:g}, "
+            f"{sol['time']} time units); a Newtonian fluid: N1/(eta_s gdot) = "
+            f"{sol['N1_r']:+.3f} +- {sol['N1_r_se']:.3f}, N2/(eta_s gdot) = {sol['N2_r']:+.3f} +- "
+            f"{sol['N2_r_se']:.3f} (0 expected); kT {sol['t_sol']}")
+    ax = fig.axes(figsize=(5.5, 4.2))
+    plateau = {}
+    for phi in phis:
+        pts = [c for c in main_rows if c["phi_nominal"] == phi]
+        for c in pts:
+            drift, drift_se = c["drift"], c["drift_se"]
+            if "replicas" in c:
+                reps = c["replicas"]
+                own = np.sqrt(sum(r["eta_r_se"] ** 2 for r in reps)) / len(reps)
+                fig.say(f"phi {c['phi']:.3f} Pe {c['Pe']:g}: {len(reps)} independent builds: "
+                        "eta_r " + ", ".join(f"{r['eta_r']:.2f}" for r in reps) +
+                        f"; N1/(eta_s gdot) " + ", ".join(f"{r['N1_r']:+.2f}" for r in reps) +
+                        f"; N2/(eta_s gdot) " + ", ".join(f"{r['N2_r']:+.2f}" for r in reps) +
+                        f"; eta_r spread SE {np.std([r['eta_r'] for r in reps], ddof=1) / np.sqrt(len(reps)):.2f}"
+                        f" against the runs' own {own:.2f}")
+            fig.say(f"phi {c['phi']:.3f} Pe {c['Pe']:g}: eta_r drift, last quarter - first: "
+                    f"{drift:+.2f} +- {drift_se:.2f} ({drift / drift_se:+.1f} SE)" +
+                    (" NOT STEADY" if abs(drift) > 3 * drift_se else ""))
+            c["end"] = end_state(c)
+            if c["end"] is not None:
+                fig.say(f"phi {c['phi']:.3f} Pe {c['Pe']:g}: end state: x-strings "
+                        f"{c['end'][0]:.2f} of the colloids (z-strings {c['end'][1]:.2f}), "
+                        f"Q6 / random {c['end'][2]:.1f}")
+            fig.say(f"phi {c['phi']:.3f} Pe {c['Pe']:g} (gdot {c['gdot']:.4g}, gdot dt "
+                    f"{c['gdot'] * c['dt']:.2g}, {c['time']} t.u.): eta_r = {c['eta_r']:.3f} +- "
+                    f"{c['eta_r_se']:.3f}; N1/(eta_s gdot) = {c['N1_r']:+.2f} +- {c['N1_r_se']:.2f}, "
+                    f"N2/(eta_s gdot) = {c['N2_r']:+.2f} +- {c['N2_r_se']:.2f}; kT solvent "
+                    f"{c['t_sol']}, colloid {c['t_col']}")
+        pe = np.array([c["Pe"] for c in pts])
+        eta = np.array([c["eta_r"] for c in pts])
+        se = np.array([c["eta_r_se"] for c in pts])
+        ax.errorbar(pe, eta, yerr=se, fmt=MARKERS.get(phi, "^"), ms=5, capsize=2,
+                    label=f"phi = {phi:g}")
+        ax.axhline(float(bicerano(phi)), ls=":", color="grey", lw=1)
+        first, last = pts[0], pts[-1]
+        drop = first["eta_r"] - last["eta_r"]
+        drop_se = np.hypot(first["eta_r_se"], last["eta_r_se"])
+        fig.say(f"phi {phi:g}: eta_r falls by {drop:.3f} +- {drop_se:.3f} ({drop / drop_se:+.1f} SE) "
+                f"from Pe {first['Pe']:g} to {last['Pe']:g}, a factor "
+                f"{first['eta_r'] / last['eta_r']:.2f}; Bicerano's zero-shear value {float(bicerano(phi)):.3f}")
+        # the plateau is reached when the two lowest Pe agree within 2 SE
+        reached = True
+        if len(pts) >= 2:
+            d = first["eta_r"] - pts[1]["eta_r"]
+            dse = np.hypot(first["eta_r_se"], pts[1]["eta_r_se"])
+            reached = abs(d) < 2 * dse
+            fig.say(f"phi {phi:g}: low-Pe plateau test Pe {first['Pe']:g} vs {pts[1]['Pe']:g}: "
+                    f"difference {d:+.3f} +- {dse:.3f} ({d / dse:+.1f} SE): plateau "
+                    + ("reached" if reached else "NOT reached"))
+        fit = cross_fit(pe, eta, se)
+        if fit is not None:
+            (eta0, eta_inf, pe_c, m), (d0, dinf, dpc, dm) = fit
+            x = np.geomspace(pe.min(), pe.max(), 100)
+            ax.semilogx(x, eta_inf + (eta0 - eta_inf) / (1 + (x / pe_c) ** m), "-", lw=0.8,
+                        color="k")
+            fig.say(f"phi {phi:g}: Cross fit eta_inf {eta_inf:.3f} +- {dinf:.3f}, Pe_c {pe_c:.3g} "
+                    f"+- {dpc:.2g}, m {m:.2f} +- {dm:.2f}")
+            if reached:
+                plateau[phi] = (eta0, d0)
+                fig.compare(f"phi {phi:g}: Cross fit eta0_r", eta0, float(bicerano(phi)), d0,
+                            what="Bicerano")
+            else:
+                fig.say(f"phi {phi:g}: no zero-shear plateau within the data (the Cross fit's "
+                        f"eta0_r {eta0:.1f} +- {d0:.1f} is an extrapolation): eta0_r >= "
+                        f"{first['eta_r']:.2f} +- {first['eta_r_se']:.2f}, the lowest-Pe value "
+                        f"(Bicerano {float(bicerano(phi)):.3f})")
+        if phi not in plateau:
+            # lambda0 then uses the lowest-Pe viscosity (a lower bound of eta0)
+            plateau[phi] = (first["eta_r"], first["eta_r_se"])
+    for c in rows:
+        twins = [d for d in rows if d is not c and d["phi_nominal"] == c["phi_nominal"]
+                 and d["Pe"] == c["Pe"] and d["dt"] > c["dt"]]
+        for d in twins:
+            diff, dse = c["eta_r"] - d["eta_r"], np.hypot(c["eta_r_se"], d["eta_r_se"])
+            n1 = c["N1_r"] - d["N1_r"], np.hypot(c["N1_r_se"], d["N1_r_se"])
+            fig.say(f"step check phi {c['phi_nominal']:g} Pe {c['Pe']:g}: dt {c['dt']:g} -> eta_r "
+                    f"{c['eta_r']:.3f}, dt {d['dt']:g} -> {d['eta_r']:.3f} ({diff / dse:+.1f} SE); "
+                    f"N1/(eta_s gdot) difference {n1[0]:+.2f} +- {n1[1]:.2f}; kT solvent "
+                    f"{c['t_sol']} vs {d['t_sol']}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("Pe")
+    ax.set_ylabel("relative viscosity eta_r")
+    ax.set_title(f"Shear thinning (cf. paper Fig. 12), {mode}; dotted: Bicerano", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.say("paper: strong shear thinning with a low-Pe plateau at phi ~ 0.5, slight "
+            "thinning at phi ~ 0.3")
+    columns = ["phi", "Pe", "shear_rate", "dt", "time_units", "eta_r", "eta_r_se", "N1_r",
+               "N1_r_se", "N2_r", "N2_r_se", "Psi1", "Psi1_se", "Psi2", "Psi2_se", "T_sol",
+               "T_col", "drift", "drift_se", "x_strings", "z_strings", "q6_ratio"]
+    table = [(0.0, sol["Pe"], sol["gdot"], sol["dt"], sol["time"], 1.0, 0.0, sol["N1_r"],
+              sol["N1_r_se"], sol["N2_r"], sol["N2_r_se"], sol["Psi1"], sol["Psi1_se"],
+              sol["Psi2"], sol["Psi2_se"], sol["t_sol"].mean, 0.0, 0.0, 0.0, *[np.nan] * 3)]
+    table += [(c["phi"], c["Pe"], c["gdot"], c["dt"], c["time"], c["eta_r"], c["eta_r_se"],
+              c["N1_r"], c["N1_r_se"], c["N2_r"], c["N2_r_se"], c["Psi1"], c["Psi1_se"],
+              c["Psi2"], c["Psi2_se"], c["t_sol"].mean, c["t_col"].mean,
+              c["drift"], c["drift_se"], *(end_state(c) or [np.nan] * 3)) for c in rows]
+    fig.save(columns, table)
+
+    # fig13: the normal-stress coefficients and their zero-shear plateaus. A plateau Psi0 is
+    # defined when the points at Pe <= PE_PLATEAU agree with one value (chi-squared p >=
+    # 0.01) that differs from 0 beyond 3 SE; the normalised Psi/Psi0 against lambda0 gdot
+    # (lambda0 = Psi10 / (2 eta0_r eta_s)) needs both plateaus of a phi. Otherwise the
+    # coefficients are shown in Brownian units, Psi D0 / (eta_s R^2) = N / (eta_s gdot Pe),
+    # against Pe, and the plateau reported undefined.
+    from scipy.stats import chi2
+    fig = Figure(run, "fig13", "Figure 13: normal-stress coefficients and their plateaus")
+    axes = fig.axes(ncols=2, figsize=(9, 3.8))
+    table13 = []
+    for phi in phis:
+        pts = [c for c in main_rows if c["phi_nominal"] == phi]
+        low = [c for c in pts if c["Pe"] <= PE_PLATEAU]
+        psi0 = {}
+        for k in ("1", "2"):
+            if len(low) == 0:
+                fig.say(f"phi {phi:g}: Psi{k}0 undefined (no point at Pe <= {PE_PLATEAU:g})")
+                continue
+            values = np.array([c["Psi" + k] for c in low])
+            errors = np.array([c["Psi" + k + "_se"] for c in low])
+            mean, se = weighted_mean(values, errors)
+            p = (float(chi2.sf(np.sum(((values - mean) / errors) ** 2), len(low) - 1))
+                 if len(low) > 1 else 1.0)
+            nonzero, flat = abs(mean) >= 3 * se, p >= 0.01
+            fig.say(f"phi {phi:g}: Psi{k} at Pe <= {PE_PLATEAU:g} ({len(low)} points): weighted "
+                    f"mean {mean:.4g} +- {se:.2g} ({mean / se:+.1f} SE), agreement p = {p:.2g}: "
+                    + ("plateau defined" if nonzero and flat else "plateau UNDEFINED (" +
+                       ("the points disagree: no plateau" if not flat else
+                        "not distinct from 0 within the noise") + ")"))
+            if nonzero and flat:
+                psi0[k] = (mean, se)
+        for k, ax in zip(("1", "2"), axes):
+            y = np.array([c["N" + k + "_r"] / c["Pe"] for c in pts])
+            yse = np.array([c["N" + k + "_r_se"] / c["Pe"] for c in pts])
+            ax.errorbar([c["Pe"] for c in pts], y, yerr=yse, fmt=MARKERS.get(phi, "^"), ms=5,
+                        capsize=2, label=f"phi = {phi:g}")
+            table13 += [(phi, int(k), c["Pe"], yi, si) for c, yi, si in zip(pts, y, yse)]
+        if len(psi0) == 2:
+            lam0 = psi0["1"][0] / (2 * plateau[phi][0] * sol["eta"])
+            for k in ("1", "2"):
+                ratio = ", ".join(f"{lam0 * c['gdot']:.3g}: {c['Psi' + k] / psi0[k][0]:.3f}"
+                                  for c in pts)
+                fig.say(f"phi {phi:g}: lambda0 = {lam0:.4g}; Psi{k}/Psi{k}0 at lambda0 gdot "
+                        f"{ratio}")
+        elif low:
+            fig.say(f"phi {phi:g}: Psi/Psi0 against lambda0 gdot undefined (a plateau is "
+                    "undefined); the coefficients are shown in Brownian units")
+    for k, ax in zip(("1", "2"), axes):
+        ax.set_xscale("log")
+        ax.set_yscale("symlog", linthresh=0.1)
+        ax.axhline(0, color="grey", lw=0.8)
+        ax.set_xlabel("Pe")
+        ax.set_ylabel(f"Psi{k} D0 / (eta_s R^2) = N{k} / (eta_s gdot Pe)")
+        ax.set_title(f"Psi{k} (cf. paper Fig. 13), {mode}", fontsize=9)
+        if ax.has_data():
+            ax.legend(fontsize=8)
+    fig.say("paper: Psi1/Psi01 and Psi2/Psi02 fall from a low-rate plateau with lambda0 gdot")
+    fig.save(["phi", "coefficient", "Pe", "psi_brownian", "psi_brownian_se"], table13)
+
+    # fig14: the normal stress differences in units of eta_s gdot
+    fig = Figure(run, "fig14", "Figure 14: normal stress differences against Pe")
+    axes = fig.axes(ncols=2, figsize=(9, 3.8))
+    for phi in phis:
+        pts = [c for c in main_rows if c["phi_nominal"] == phi]
+        for k, ax in zip(("1", "2"), axes):
+            ax.errorbar([c["Pe"] for c in pts], [c[f"N{k}_r"] for c in pts],
+                        yerr=[c[f"N{k}_r_se"] for c in pts], fmt=MARKERS.get(phi, "^"), ms=5,
+                        capsize=2, label=f"phi = {phi:g}")
+            signs = ", ".join(f"Pe {c['Pe']:g}: {sign_word(c[f'N{k}_r'], c[f'N{k}_r_se'])}"
+                              for c in pts)
+            fig.say(f"phi {phi:g}: sign of N{k}: {signs}")
+    for k, ax in zip(("1", "2"), axes):
+        ax.set_xscale("log")
+        ax.axhline(0, color="grey", lw=0.8)
+        ax.set_xlabel("Pe")
+        ax.set_ylabel(f"N{k} / (eta_s gdot)")
+        ax.set_title(f"N{k} (cf. paper Fig. 14), {mode}", fontsize=9)
+        ax.legend(fontsize=8)
+    fig.say("Stokesian dynamics (Foss & Brady 2000): N2 < 0 at every Pe, N1 > 0 for Pe < 10 "
+            "and changing sign above; both small against eta_s gdot at low Pe")
+    fig.save(["phi", "Pe", "N1_r", "N1_r_se", "N2_r", "N2_r_se"],
+             [(c["phi"], c["Pe"], c["N1_r"], c["N1_r_se"], c["N2_r"], c["N2_r_se"])
+              for c in main_rows])
+    return sol, rows
+
+
+if __name__ == "__main__":
+    main(*arguments())

@@ -1,0 +1,69 @@
+"""Recorded studies: one LAMMPS process per case of a figure deck, resumable, in parallel,
+with run lengths from the stress-fluctuation estimate of a Lees-Edwards viscosity."""
+
+from __future__ import annotations
+
+import re
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+from .params import KT
+from .runner import run_resumable
+
+
+def viscosity_run_length(eta: float, volume: float, shear_rate: float, eps: float,
+                         t_min: float = 100.0, t_max: float = 2000.0, kT: float = KT) -> float:
+    """Time units for a relative error eps of a Lees-Edwards viscosity eta in a box of the
+    given volume, eps^2 = 2 kT / (eta V T gdot^2) (the Green-Kubo integral of the shear
+    stress is eta kT / V), clipped to [t_min, t_max]."""
+    t = 2 * kT / (eta * volume * eps**2 * shear_rate**2)
+    return float(min(max(t, t_min), t_max))
+
+
+def deck_cases(deck: str | Path, mode: str) -> list[dict[str, str]]:
+    """The cases of a deck's mode: its parallel `"variable NAME index v1 v2 ..."` lists
+    inside the `${mode} == <mode>` branch, one dict per position (the lists advance
+    together, so the shortest ends the loop; a one-value list holds for every case)."""
+    text = Path(deck).read_text().replace("&\n", " ")
+    branch = re.search(r'"\$\{mode\} == ' + re.escape(mode) + r'"(.*?)(?:elif|else)', text, re.S)
+    if not branch:
+        raise ValueError(f"{deck}: no branch for mode {mode}")
+    lists = {m.group(1): m.group(2).split()
+             for m in re.finditer(r'"variable (\w+)\s+index\s+([^"]+)"', branch.group(1))}
+    n = min([len(v) for v in lists.values() if len(v) > 1] or [1])
+    return [{k: v[i] if len(v) > 1 else v[0] for k, v in lists.items()} for i in range(n)]
+
+
+def run_cases(deck: Path, cases: list[dict], out: Path, tag, workers: int = 2,
+              mode: str = "full") -> list[Path]:
+    """Run every case (a dict of -var values) of deck in its own folder out/tag(case),
+    skipping those finished there with the same variables; a failed case is reported and
+    the others go on. Then write out/cases.txt: the cases.txt lines of every finished case
+    in out, each stress file prefixed with its folder. Returns the finished folders."""
+    out.mkdir(parents=True, exist_ok=True)
+    if workers > 0:
+        with ThreadPoolExecutor(workers) as pool:
+            jobs = [pool.submit(run_resumable, deck, out / tag(c), mode=mode, **c) for c in cases]
+            for job in jobs:
+                try:
+                    job.result()
+                except Exception as err:
+                    print(f"study: a case failed: {err}")
+    done = sorted(p.parent for p in out.glob("*/done"))
+    lines = []
+    for path in done:
+        for line in (path / "cases.txt").read_text().splitlines():
+            words = line.split()
+            lines.append(" ".join(words[:-1] + [f"{path.name}/{words[-1]}"]))
+    (out / "cases.txt").write_text("\n".join(lines) + "\n")
+    return done
+
+
+def figure_study(deck: Path, cases: list[dict], out: Path, tag, workers: int, analyze,
+                 mode: str = "full"):
+    """A figure's recorded study: print the cases, run them (run_cases; workers 0 runs
+    none), then analyze(out, mode) on every finished case."""
+    for c in cases:
+        print(f"  {tag(c)}: {c.get('time', '?')} time units after {c.get('equil', '?')}")
+    run_cases(deck, cases, out, tag, workers, mode)
+    return analyze(out, mode)

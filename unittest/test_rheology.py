@@ -1,0 +1,138 @@
+"""Figures 12-14 (Couette series): the quick mode's checks that can fail, and the analysis
+on synthetic data with known answers (normal stress differences, Cross fit, the study's
+cases and run lengths)."""
+
+import math
+
+import numpy as np
+
+from dpdrot import BlockStats, block_average, combine_replicas, read_csv
+from dpdrot.params import ETA_S, KT, R_COLLOID
+from dpdrot.rheology import bicerano, cross_fit, normal_stress_differences, stress_mean
+from dpdrot.study import deck_cases, viscosity_run_length
+
+from conftest import REPO, run_example
+
+DECK = REPO / "examples/fig12-rheology/in.fig12"
+
+
+def test_fig12_quick_shear_thinning_and_n2(build, tmp_path):
+    """L = 8: the solvent at Pe 5 (60 time units), phi = 0.5 at Pe 2 (120) and Pe 50 (30).
+    Measured: eta_r 14.1 +- 0.9 at Pe 2 and 5.6 +- 0.3 at Pe 50 (9.1 SE apart);
+    N2/(eta_s gdot) = -0.96 +- 0.10 at Pe 50; the solvent's N1 = -0.06 +- 0.15 and
+    N2 = +0.06 +- 0.13. The checks: thinning and N2 < 0 beyond 3 SE, and a Newtonian
+    solvent (zero normal stress differences within 3 SE, two-sided)."""
+    out = run_example("fig12-rheology", tmp_path, nprocs="1")
+    for name in ("fig12", "fig13", "fig14"):
+        assert (tmp_path / f"{name}.png").stat().st_size > 10000, name
+    data = read_csv(tmp_path / "fig12.csv")
+    rows = [{k: float(v[i]) for k, v in data.items()} for i in range(len(data["phi"]))]
+    solvent = [r for r in rows if r["phi"] == 0][0]
+    for k in ("N1_r", "N2_r"):
+        assert abs(solvent[k]) < 3 * solvent[k + "_se"], (k, out)
+    dense = sorted((r for r in rows if r["phi"] > 0.4), key=lambda r: r["Pe"])
+    low, high = dense[0], dense[-1]
+    assert low["Pe"] < 5 and high["Pe"] > 20, out
+    assert low["eta_r"] - high["eta_r"] > 3 * math.hypot(low["eta_r_se"], high["eta_r_se"]), out
+    assert high["N2_r"] < -3 * high["N2_r_se"], out
+
+
+def ar1(n, rho, rng):
+    x = np.empty(n)
+    x[0] = rng.normal()
+    for i in range(1, n):
+        x[i] = rho * x[i - 1] + math.sqrt(1 - rho**2) * rng.normal()
+    return x
+
+
+def test_normal_stress_differences_sign_and_error():
+    """p = -S: a stress with S_xx - S_yy = 2 and S_yy - S_zz = -1 (plus correlated noise)
+    gives N1 = 2 and N2 = -1 within 3 SE; over 200 such series the SE covers the spread."""
+    rng = np.random.default_rng(7)
+    n1, n2 = [], []
+    for _ in range(200):
+        sxx, syy, szz = 1.0, -1.0, 0.0
+        noise = [ar1(400, 0.8, rng) for _ in range(3)]
+        pxx, pyy, pzz = (-(s + e) for s, e in zip((sxx, syy, szz), noise))
+        a, b = normal_stress_differences(pxx, pyy, pzz)
+        n1.append((a.mean, a.sem))
+        n2.append((b.mean, b.sem))
+    n1, n2 = np.array(n1), np.array(n2)
+    assert abs(n1[:, 0].mean() - 2) < 3 * n1[:, 0].std() / math.sqrt(200)
+    assert abs(n2[:, 0].mean() + 1) < 3 * n2[:, 0].std() / math.sqrt(200)
+    # the standard error is honest for a correlated series: within 20 % of the spread
+    for n in (n1, n2):
+        assert 0.8 < n[:, 1].mean() / n[:, 0].std() < 1.3
+
+
+def test_stress_mean_sees_correlation_longer_than_a_block():
+    """AR(1) with a correlation time of 10 samples in 400: blocks of 20 samples give 0.78 of
+    the true error (measured over 300 series), stress_mean 0.94; the check: stress_mean
+    within [0.85, 1.15] of the spread and above the plain block error."""
+    rng = np.random.default_rng(3)
+    rho = math.exp(-1 / 10)
+    means, errors, blocks = [], [], []
+    for _ in range(300):
+        x = ar1(400, rho, rng)
+        s = stress_mean(x)
+        means.append(s.mean)
+        errors.append(s.sem)
+        blocks.append(block_average(x, 20).sem)
+    ratio = np.mean(errors) / np.std(means)
+    assert 0.85 < ratio < 1.15 and np.mean(errors) > np.mean(blocks)
+
+
+def test_cross_fit_recovers_zero_shear_viscosity():
+    """Exact Cross data (eta0 17, eta_inf 4, Pe_c 3, m 0.9) at the full mode's Pe with 4 %
+    noise: eta0 within 3 of its SE; the SE matches the scatter over 100 draws."""
+    rng = np.random.default_rng(11)
+    pe = np.array([0.25, 0.5, 1, 2, 5, 10, 25, 50, 100])
+    exact = 4 + 13 / (1 + (pe / 3) ** 0.9)
+    fits = []
+    for _ in range(100):
+        se = 0.04 * exact
+        fit = cross_fit(pe, exact + se * rng.normal(size=pe.size), se)
+        fits.append((fit[0][0], fit[1][0]))
+    fits = np.array(fits)
+    assert abs(fits[:, 0].mean() - 17) < 3 * fits[:, 0].std() / 10
+    assert 0.7 < fits[:, 1].mean() / fits[:, 0].std() < 1.4
+    assert cross_fit(pe[:3], exact[:3], exact[:3]) is None
+
+
+def test_full_mode_run_lengths_come_from_the_error_estimate():
+    """Every full-mode case runs at least the fluctuation estimate's time for 5 % on eta
+    (2 % for the solvent) with eta from Bicerano, and starts up over a strain of 2; six or
+    more Pe per phi over two decades."""
+    cases = deck_cases(DECK, "full")
+    d0 = KT / (6 * math.pi * ETA_S * R_COLLOID)
+    for c in cases:
+        phi, pe, L = float(c["phi"]), float(c["Pe"]), float(c["L"])
+        gdot = pe * d0 / R_COLLOID**2
+        need = viscosity_run_length(ETA_S * float(bicerano(phi)), L**3, gdot,
+                                    0.05 if phi else 0.02)
+        assert float(c["time"]) >= 0.99 * need - 1, c
+        assert float(c["equil"]) * gdot >= 1.99 or float(c["equil"]) >= 50, c
+    pes = {float(c["phi"]): [] for c in cases}
+    for c in cases:
+        pes[float(c["phi"])].append(float(c["Pe"]))
+    assert len(set(pes[0.3])) >= 6 and len(set(pes[0.5])) >= 6
+    assert max(pes[0.5]) / min(pes[0.5]) >= 100
+
+
+def test_deck_cases_broadcasts_single_values():
+    quick = deck_cases(DECK, "quick")
+    assert [c["Pe"] for c in quick] == ["5", "2", "50"]
+    assert all(c["L"] == "8" for c in quick)
+
+
+def test_combine_replicas_takes_the_spread_when_runs_underestimate():
+    """Three replicas whose own errors (0.1) are far below their spread (means 1, 2, 3):
+    the error is the spread's, 1 / sqrt(3); with two, the runs' own combined error."""
+    runs = [BlockStats(m, 0.1, 10) for m in (1.0, 2.0, 3.0)]
+    s = combine_replicas(runs)
+    assert s.mean == 2.0 and math.isclose(s.sem, 1 / math.sqrt(3))
+    s = combine_replicas(runs[:2])
+    assert math.isclose(s.sem, math.sqrt(0.02) / 2)
+    # and never below the runs' own error
+    s = combine_replicas([BlockStats(1.0, 0.5, 10)] * 3)
+    assert math.isclose(s.sem, math.sqrt(0.75) / 3)
