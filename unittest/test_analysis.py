@@ -273,3 +273,30 @@ def test_empirical_viscosities_and_lees_edwards_estimate():
     assert np.mean(ests) == pytest.approx(eta, abs=3 * expected / np.sqrt(30))
     r, dr = ratio_error(6.0, 0.3, 2.0, 0.1)
     assert r == 3.0 and dr == pytest.approx(3.0 * np.hypot(0.05, 0.05))
+
+
+def test_rpf_stress_from_density_is_the_force_balance():
+    """Uniform density: the linear rpf_shear_stress (signed). A density with extra mass at
+    the channel centres: the stress still vanishes there and its slope is -rho g."""
+    from dpdrot.flow import rpf_shear_stress, rpf_stress_from_density
+    y = (np.arange(80) + 0.5) * 0.25
+    S = rpf_stress_from_density(y, np.full(80, 3.0), 20.0, 0.07)
+    assert np.allclose(S, rpf_shear_stress(y, 20.0, 3.0, 0.07, signed=True))
+    rho = 3.0 + np.exp(-((np.mod(y, 10.0) - 5.0) ** 2))
+    S = rpf_stress_from_density(y, rho, 20.0, 0.07)
+    slope = np.gradient(S, y)
+    inner = (np.abs(np.mod(y, 10.0) - 5.0) < 4) & (y > 1) & (y < 19)
+    assert np.allclose(slope[inner] * np.where(y[inner] < 10, -1, 1), 0.07 * rho[inner], rtol=0.02)
+
+
+def test_relaxation_fit_and_first_crossing():
+    """An exponential approach (tau 300, to 1.3) sampled every 20 with 1 % noise: tau
+    within 3 SE; a profile crossing 1 at s = 1.5 found by interpolation."""
+    from dpdrot.flow import first_crossing, relaxation_fit
+    rng = np.random.default_rng(5)
+    t = np.arange(0, 2000, 20.0)
+    x = 1.3 - 0.3 * np.exp(-t / 300) + 0.01 * rng.normal(size=t.size)
+    x_inf, x_se, tau, tau_se = relaxation_fit(t, x)
+    assert abs(tau - 300) < 3 * tau_se and abs(x_inf - 1.3) < 3 * x_se
+    s = np.linspace(0, 5, 21)
+    assert abs(first_crossing(s, 0.8 + 0.2 * s / 1.5) - 1.5) < 1e-9

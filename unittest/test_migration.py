@@ -27,8 +27,9 @@ def test_fig09_solvent_parabola_gives_eta_s(build, tmp_path):
     assert abs(eta - ETA_S) < 0.05 * ETA_S, out
     assert float(data["Ma"][solvent]) < 0.3, out
     # the momentum balance: the measured S_yx (compute stress/rot/atom summed per slab, the
-    # pair, Shardlow and kinetic parts) carries exactly the force balance's rho g (H/2 - s)
-    # (measured 1.000 +- 0.059 for the solvent, 1.008 +- 0.038 for the suspension); 3 SE
+    # pair, Shardlow and kinetic parts) carries exactly the force balance of the measured
+    # mass density (measured 1.000 +- 0.059 for the solvent, 0.984 +- 0.037 for the
+    # suspension); 3 SE
     for k in range(len(data["phi"])):
         ratio, ratio_se = float(data["stress_balance"][k]), float(data["stress_balance_se"][k])
         assert ratio_se < 0.1 and abs(ratio - 1) < 3 * ratio_se, out

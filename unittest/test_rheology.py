@@ -136,3 +136,43 @@ def test_combine_replicas_takes_the_spread_when_runs_underestimate():
     # and never below the runs' own error
     s = combine_replicas([BlockStats(1.0, 0.5, 10)] * 3)
     assert math.isclose(s.sem, math.sqrt(0.75) / 3)
+
+
+def test_poiseuille_local_rheology_recovers_a_master_curve():
+    """A synthetic reverse-Poiseuille half-channel (H = 10) whose suspension follows a
+    master curve eta_r(phi, Pe) = eta0(phi) / (1 + Pe eta0(phi) / 5)^0.4 (Bicerano's eta0)
+    with phi rising from 0.22 at the edge to 0.32 at the centre: the velocity profile solves
+    the force balance exactly; the profile method recovers eta_r within 2 % away from the
+    centreline, and the superposition shift maps every point onto the phi_ref = 0.3 curve
+    within 2 %."""
+    from scipy.optimize import brentq
+    from dpdrot.rheology import poiseuille_local_rheology
+    H, rho, accel, eta_s, d0, R = 10.0, 3.0, 0.07, 3.6, 0.0149, 0.98
+
+    def law(phi, pe):
+        e0 = float(bicerano(phi))
+        return e0 / (1 + pe * e0 / 5) ** 0.4
+
+    s = np.arange(0.125, H / 2, 0.25)
+    fine = np.linspace(0, H / 2, 2001)
+    phi_fine = 0.22 + 0.10 * (fine / (H / 2)) ** 2
+    rate = []
+    for x, phi in zip(fine, phi_fine):
+        stress = rho * accel * (H / 2 - x)
+        if stress <= 0:
+            rate.append(0.0)
+            continue
+        rate.append(brentq(lambda g: eta_s * law(phi, g * R**2 / d0) * g - stress, 0, 10))
+    v_fine = np.concatenate([[0], np.cumsum(0.5 * (np.array(rate[1:]) + rate[:-1])
+                                            * np.diff(fine))])
+    v = np.interp(s, fine, v_fine)
+    phi_s = np.interp(s, fine, phi_fine)
+    out = poiseuille_local_rheology(s, v, np.zeros_like(v) + 1e-12, phi_s, H / 2, rho, accel,
+                                    eta_s, d0, R, margin=H / 8, phi_ref=0.3, draws=3)
+    exact = np.array([law(p, pe) for p, pe in zip(out["phi"], out["Pe"])])
+    assert len(exact) > 8
+    assert np.max(np.abs(out["eta_r"] / exact - 1)) < 0.02
+    ref = np.array([law(0.3, pe) for pe in out["Pe_shifted"]])
+    assert np.max(np.abs(out["eta_r_shifted"] / ref - 1)) < 0.02
+    # the shift is not a no-op here: phi spans 0.22-0.32, a_phi 0.9-1.6
+    assert np.ptp(out["a_phi"]) > 0.3

@@ -15,7 +15,9 @@ the check of that symmetry. Per case:
   - the flow numbers: Pe = (v_max / (H/2)) R^2 / D0, Reynolds rho v_max H / eta and Mach
     v_max / c_s (c_s of the solvent's Groot-Warren equation of state).
   - the stress across the channel (compute stress/rot/atom summed per slab): S_yx against
-    the force balance's rho g (H/2 - s), and N1(s), N2(s) (fig10_stress.csv).
+    the force balance of the measured mass density (flow.rpf_stress_from_density; the
+    colloids' mass sits at their centres, so migration bends it), and N1(s), N2(s)
+    (fig10_stress.csv).
 Writes fig09.png + fig09.csv (phi(s) / phi_bulk of every suspension), fig10.png + fig10.csv
 (velocity profiles and their parabolas) and fig11.png + fig11.csv (the centre/edge ratio
 against Pe). Errors come from the output blocks of the second half of each run."""
@@ -28,13 +30,15 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from dpdrot import (centre_fit, fold_halves, mean_sem, read_ave_chunk,  # noqa: E402
-                    rpf_shear_stress, rpf_viscosity, slab_stress, sphere_volume_fraction)
+                    rpf_viscosity, slab_stress, sphere_volume_fraction)
+from dpdrot.flow import first_crossing, relaxation_fit, rpf_stress_from_density  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
-from dpdrot.params import ETA_S, KT, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
+from dpdrot.params import ETA_S, KT, R_COLLOID, SOLVENT_DENSITY, value  # noqa: E402
 from dpdrot.solvent import groot_warren_sound_speed  # noqa: E402
 
 D0 = KT / (6 * math.pi * ETA_S * R_COLLOID)
 MASS_DENSITY = SOLVENT_DENSITY    # solvent mass 1 (the set); the colloids are neutrally buoyant
+SOLVENT_MASS = 1.0
 
 
 def read_cases(run):
@@ -42,7 +46,7 @@ def read_cases(run):
     for line in (run / "cases.txt").read_text().split("\n"):
         if line.strip():
             phi, phi_actual, accel, dt, W, H, tag = line.split()
-            cases.append(dict(phi=float(phi_actual), accel=float(accel), W=float(W),
+            cases.append(dict(phi=float(phi_actual), accel=float(accel), dt=float(dt), W=float(W),
                               H=float(H), tag=tag))
     return cases
 
@@ -56,15 +60,25 @@ def case_file(run, kind, case):
 
 def chunks(run, species, case):
     """(y, number density per block, u_x per block) of one species."""
-    _, names, data = read_ave_chunk(case_file(run, species, case))
+    return chunks_in_time(run, species, case)[1:]
+
+
+def chunks_in_time(run, species, case):
+    """(the time of each block's end, y, number density per block, u_x per block)."""
+    steps, names, data = read_ave_chunk(case_file(run, species, case))
     col = {n: k for k, n in enumerate(names)}
-    return data[0, :, col["Coord1"]], data[:, :, col["density/number"]], data[:, :, col["vx"]]
+    return (steps * case["dt"], data[0, :, col["Coord1"]], data[:, :, col["density/number"]],
+            data[:, :, col["vx"]])
 
 
 def folded(y, blocks, height, parity):
     """The blocks' mean profile folded: (s, mean, SE, symmetry), SE from the spread of the
     folded blocks, symmetry the rms spread of the four quarters of the mean profile over
     the SE of one unfolded bin (about 1 when the halves agree within noise)."""
+    if parity < 0:
+        # the box's uniform drift (the halves' masses fluctuate, so the net body force does)
+        # enters the halves with opposite signs: remove it before folding
+        blocks = blocks - blocks.mean(axis=1, keepdims=True)
     mean, se = mean_sem(blocks, axis=0)
     s, fold, spread = fold_halves(y, mean, height, parity)
     fold_se = mean_sem([fold_halves(y, b, height, parity)[1] for b in blocks], axis=0)[1]
@@ -90,7 +104,7 @@ def measure(run, c):
     c["bluntness"] = vmax / (1.5 * vmean)
     c["Pe"] = vmax / (c["H"] / 2) * R_COLLOID**2 / D0
     if c["phi"] > 0:
-        _, n_col, _ = chunks(run, "col", c)
+        times, _, n_col, _ = chunks_in_time(run, "col", c)
         phi_blocks = np.array([sphere_volume_fraction(y, n, R_COLLOID, height) for n in n_col])
         bulk = phi_blocks.mean()
         s, phi, phi_se, phi_spread = folded(y, phi_blocks[late] / bulk, height, +1)
@@ -100,6 +114,15 @@ def measure(run, c):
                                for b in phi_blocks[late]])
         c.update(phi_s=phi, phi_se=phi_se, phi_spread=phi_spread, quarters=ratios,
                  ratio=mean_sem(late_ratio), bulk=bulk)
+        # the migration time: the centre/edge ratio of every block against time; the
+        # depletion width: where phi / phi_bulk first reaches 1 from the edge
+        every = np.array([centre_edge(s, fold_halves(y, b / bulk, height, 1)[1], c["H"])
+                          for b in phi_blocks])
+        c["migration"] = relaxation_fit(times, every)
+        c["ratio_series"] = (times, every)
+        widths = [first_crossing(s, fold_halves(y, b / bulk, height, 1)[1])
+                  for b in phi_blocks[late]]
+        c["depletion"] = (first_crossing(s, phi), mean_sem(widths)[1])
         c["eta0"] = centre_fit(s, v, centre=c["H"] / 2, halfwidth=c["H"] / 4,
                                rho=MASS_DENSITY, g=c["accel"])[0]
     stress_file = case_file(run, "stress", c)
@@ -108,7 +131,12 @@ def measure(run, c):
         # channel (even in s: N does not change sign with the flow direction)
         _, names, frames = read_ave_chunk(stress_file)
         S = slab_stress(names, frames, c["W"] ** 2 * height / frames.shape[1])
-        imposed = rpf_shear_stress(y, height, MASS_DENSITY, c["accel"], signed=True)
+        # the force balance of the measured mass density (the colloids' mass at their
+        # centres: migration makes it non-uniform)
+        mass = n_sol[late].mean(axis=0) * SOLVENT_MASS
+        if c["phi"] > 0:
+            mass = mass + chunks(run, "col", c)[1][late].mean(axis=0) * value("m_colloid")
+        imposed = rpf_stress_from_density(y, mass, height, c["accel"])
         c["stress_ratio"] = mean_sem([np.sum(b * imposed) / np.sum(imposed**2)
                                       for b in S["yx"][late]])
         c["S_yx"] = folded(y, S["yx"][late] * np.sign(imposed), height, +1)[1:3]
@@ -152,7 +180,7 @@ def main(run_dir=".", mode="quick"):
         if "stress_ratio" in c:
             k, k_se = c["stress_ratio"]
             fig10.say(f"{label}: measured S_yx (compute stress/rot/atom per slab) / the force "
-                      f"balance's rho g (H/2 - s) = {k:.4f} +- {k_se:.4f} ({(k - 1) / k_se:+.1f} SE "
+                      f"balance of the measured mass density = {k:.4f} +- {k_se:.4f} ({(k - 1) / k_se:+.1f} SE "
                       f"from 1); channel-mean N1 = {c['N1_mean'][0]:+.4f} +- "
                       f"{c['N1_mean'][1]:.4f}, N2 = {c['N2_mean'][0]:+.4f} +- {c['N2_mean'][1]:.4f}")
             stress_rows += [(c["phi"], c["accel"], si, a, b, imp, n1, n1e, n2, n2e)
@@ -169,6 +197,13 @@ def main(run_dir=".", mode="quick"):
                  + ", ".join(f"{r:.3f}" for r in c["quarters"])
                  + f"; the four quarters of phi(y) differ by {c['phi_spread']:.2f} x their"
                  f" noise; eta0 of the centre fit {c['eta0']:.2f}")
+        m = c["migration"]
+        fig9.say(f"{label}: migration time (exponential approach of the centre/edge ratio, "
+                 f"every block) " + (f"tau = {m[2]:.0f} +- {m[3]:.0f} time units towards "
+                                     f"{m[0]:.3f} +- {m[1]:.3f} (run {c['ratio_series'][0][-1]:.0f})"
+                                     if m else "not resolved") +
+                 f"; depletion width (phi / phi_bulk < 1 from the edge) {c['depletion'][0]:.2f}"
+                 f" +- {c['depletion'][1]:.2f} = {c['depletion'][0] / c['H']:.3f} H")
         ax9.errorbar(c["s"] / c["H"], c["phi_s"], yerr=c["phi_se"], fmt="o-", ms=3, label=label)
         rows9 += [(c["phi"], c["accel"], c["Pe"], si / c["H"], p, e)
                   for si, p, e in zip(c["s"], c["phi_s"], c["phi_se"])]

@@ -13,18 +13,21 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from dpdrot import (BlockStats, combine_replicas, ratio_error, read_dump_cells,  # noqa: E402
-                    read_dump_frames)
+from dpdrot import (BlockStats, combine_replicas, mean_sem, ratio_error, read_csv,  # noqa: E402
+                    read_dump_cells, read_dump_frames)
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.rheology import (bicerano, cross_fit, lees_edwards_cases,  # noqa: E402
-                             steady_state_drift)
+                             poiseuille_local_rheology, steady_state_drift)
 
-from dpdrot.params import R_COLLOID  # noqa: E402
+from dpdrot.params import ETA_S, KT, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
 from dpdrot.structure import BOND_CUT, bond_order, bond_order_random, find_strings  # noqa: E402
 
+# the Couette volume fraction onto which the Poiseuille points are shifted
+PHI_REF = 0.3
 # the zero-shear plateau of the normal-stress coefficients: the points at or below this Pe
 PE_PLATEAU = 1.0
 MARKERS = {0.3: "o", 0.5: "s"}
+D0 = KT / (6 * np.pi * ETA_S * R_COLLOID)
 
 
 def sign_word(mean, se):
@@ -95,7 +98,70 @@ def merge_replicas(reps):
     return merged
 
 
-def main(run_dir=".", mode="quick"):
+def poiseuille_series(fig, ax, rpf_dir, couette):
+    """Figure 12's Poiseuille series from the recorded reverse-Poiseuille profiles of
+    Figures 9-11 (their CSVs in rpf_dir: fig09.csv phi(s), fig10.csv u_x(s), fig10_stress.csv
+    N1(s), N2(s), fig11.csv the cases and the solvent's viscosity): the local eta_r against
+    the local Pe (direct) and shifted onto phi_ref = 0.3 (rheology.superposition_shift, with
+    Bicerano's eta0_r), the shifted points' mean deviation from the Couette phi = 0.3 curve
+    (log-log interpolation, inside its Pe range), and the local N1, N2. Returns the rows of
+    fig12_poiseuille.csv."""
+    rpf = Path(rpf_dir)
+    f9, f10, f11 = (read_csv(rpf / f"fig{n}.csv") for n in ("09", "10", "11"))
+    stress = read_csv(rpf / "fig10_stress.csv") if (rpf / "fig10_stress.csv").exists() else None
+    cases = [(float(p), float(a)) for p, a in zip(f11["phi"], f11["accel"])]
+    solvent = [float(e) for (p, _), e in zip(cases, f11["eta"]) if p == 0]
+    eta_s = solvent[0] if solvent else ETA_S
+    fig.say(f"Poiseuille series from {rpf}: eta_s {eta_s:.3f} (the channel's solvent)")
+    c_pe = np.log([c["Pe"] for c in couette])
+    c_eta = np.log([c["eta_r"] for c in couette])
+    out, deviations = [], []
+    for phi, accel in cases:
+        if phi == 0:
+            continue
+
+        def pick(table, column):
+            keep = ((np.abs(np.asarray(table["phi"], dtype=float) - phi) < 1e-3)
+                    & (np.asarray(table["accel"], dtype=float) == accel))
+            return np.asarray(table[column], dtype=float)[keep]
+
+        s, u, u_se = pick(f10, "s"), pick(f10, "u_x"), pick(f10, "se")
+        half = s.max() + 0.5 * np.mean(np.diff(s))
+        phi_s = phi * np.interp(s, pick(f9, "s_over_H") * 2 * half, pick(f9, "phi_over_bulk"))
+        loc = poiseuille_local_rheology(s, u, u_se, phi_s, half, SOLVENT_DENSITY, accel, eta_s,
+                                        D0, R_COLLOID, margin=half / 4, phi_ref=PHI_REF)
+        n1 = n2 = np.full(loc["s"].size, np.nan)
+        if stress is not None:
+            scale = eta_s * loc["rate"]
+            n1 = np.interp(loc["s"], pick(stress, "s"), pick(stress, "N1")) / scale
+            n2 = np.interp(loc["s"], pick(stress, "s"), pick(stress, "N2")) / scale
+        label = f"RPF phi {phi:.2f}, accel {accel:g}"
+        ax.errorbar(loc["Pe"], loc["eta_r"], yerr=loc["eta_r_se"], fmt="v", mfc="none", ms=4,
+                    capsize=1, label=f"{label} (direct)")
+        ax.errorbar(loc["Pe_shifted"], loc["eta_r_shifted"], yerr=loc["eta_r_shifted_se"],
+                    fmt="^", ms=4, capsize=1, label=f"{label} (shifted to phi {PHI_REF:g})")
+        inside = (np.log(loc["Pe_shifted"]) >= c_pe.min()) & (np.log(loc["Pe_shifted"]) <= c_pe.max())
+        if inside.any():
+            ref = np.exp(np.interp(np.log(loc["Pe_shifted"][inside]), c_pe, c_eta))
+            deviations += list(loc["eta_r_shifted"][inside] / ref - 1)
+        fig.say(f"{label}: local Pe {loc['Pe'].min():.2g}-{loc['Pe'].max():.2g}, phi "
+                f"{loc['phi'].min():.3f}-{loc['phi'].max():.3f}, eta_r "
+                f"{loc['eta_r'].min():.2f}-{loc['eta_r'].max():.2f}; a_phi "
+                f"{loc['a_phi'].min():.2f}-{loc['a_phi'].max():.2f}; N1/(eta_s gdot) mean "
+                f"{np.nanmean(n1):+.2f}, N2/(eta_s gdot) mean {np.nanmean(n2):+.2f}")
+        out += [(phi, accel, *vals, a, b) for *vals, a, b in
+                zip(loc["s"], loc["phi"], loc["Pe"], loc["eta_r"], loc["eta_r_se"],
+                    loc["a_phi"], loc["Pe_shifted"], loc["eta_r_shifted"],
+                    loc["eta_r_shifted_se"], n1, n2)]
+    if deviations:
+        mean, se = mean_sem(deviations) if len(deviations) > 1 else (deviations[0], np.nan)
+        fig.say(f"paper: the superposed Poiseuille points continue the Couette ones: mean "
+                f"deviation from the Couette phi {PHI_REF:g} curve {100 * mean:+.1f} % +- "
+                f"{100 * se:.1f} % ({len(deviations)} points, neighbours correlated)")
+    return out
+
+
+def main(run_dir=".", mode="quick", rpf_dir=None):
     run = Path(run_dir)
     sol, rows = reduce(run)
     # each (phi, Pe) at its smallest step (the step checks at high Pe are the better
@@ -193,6 +259,10 @@ def main(run_dir=".", mode="quick"):
                     f"{c['eta_r']:.3f}, dt {d['dt']:g} -> {d['eta_r']:.3f} ({diff / dse:+.1f} SE); "
                     f"N1/(eta_s gdot) difference {n1[0]:+.2f} +- {n1[1]:.2f}; kT solvent "
                     f"{c['t_sol']} vs {d['t_sol']}")
+    poiseuille = []
+    if rpf_dir and (Path(rpf_dir) / "fig11.csv").exists():
+        couette = [c for c in main_rows if c["phi_nominal"] == PHI_REF]
+        poiseuille = poiseuille_series(fig, ax, rpf_dir, couette)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("Pe")
@@ -212,6 +282,10 @@ def main(run_dir=".", mode="quick"):
               c["Psi2"], c["Psi2_se"], c["t_sol"].mean, c["t_col"].mean,
               c["drift"], c["drift_se"], *(end_state(c) or [np.nan] * 3)) for c in rows]
     fig.save(columns, table)
+    if poiseuille:
+        fig.table("poiseuille", ["phi_bulk", "accel", "s", "phi", "Pe", "eta_r", "eta_r_se",
+                                 "a_phi", "Pe_shifted", "eta_r_shifted", "eta_r_shifted_se",
+                                 "N1_r", "N2_r"], poiseuille)
 
     # fig13: the normal-stress coefficients and their zero-shear plateaus. A plateau Psi0 is
     # defined when the points at Pe <= PE_PLATEAU agree with one value (chi-squared p >=
@@ -300,4 +374,5 @@ def main(run_dir=".", mode="quick"):
 
 
 if __name__ == "__main__":
-    main(*arguments())
+    # optional third argument: a folder with the reverse-Poiseuille CSVs of Figures 9-11
+    main(*arguments(), *sys.argv[3:4])

@@ -2,8 +2,10 @@
 """Figures 12-14's recorded Couette series: the full-mode cases of in.fig12, one LAMMPS
 process each, resumable (a finished case is skipped), then analyze.py on every finished case.
 
-  /usr/bin/python3 examples/fig12-rheology/study.py [workers] [out_dir]
-  (workers 0: no runs, only the analysis; out_dir default build/examples/fig12-study)
+  /usr/bin/python3 examples/fig12-rheology/study.py [workers] [out_dir] [rpf_dir]
+  (workers 0: no runs, only the analysis; out_dir default build/examples/fig12-study;
+  rpf_dir: the folder of Figures 9-11's CSVs for the Poiseuille series, default
+  build/examples/fig09-study when its analysis has run)
 
 The cases are the deck's full-mode lists (the one statement of them) and REPLICAS, the
 independent builds of the low-Pe dense cases. Their run lengths are
@@ -40,10 +42,16 @@ def plan():
     return sorted(cases, key=lambda c: -(float(c["time"]) + float(c["equil"])) / float(c["dt"]))
 
 
-def main(workers="2", out_dir=None):
-    cases = plan()
-    figure_study(DECK, cases, Path(out_dir or HERE.parents[1] / "build/examples/fig12-study"),
-                 tag, int(workers), analyze)
+def main(workers="2", out_dir=None, rpf_dir=None):
+    rpf = Path(rpf_dir or HERE.parents[1] / "build/examples/fig09-study")
+    if not (rpf / "fig11.csv").exists():
+        rpf = None
+
+    def analyze_with_rpf(out, mode):
+        return analyze(out, mode, rpf)
+
+    figure_study(DECK, plan(), Path(out_dir or HERE.parents[1] / "build/examples/fig12-study"),
+                 tag, int(workers), analyze_with_rpf)
 
 
 if __name__ == "__main__":

@@ -288,3 +288,61 @@ def lees_edwards_banding(y, u, height: float, jump: float, edge: float, ylo: flo
     ratio_se = abs(ratio) * np.hypot(band[1] / band[0], core_rate[1] / core_rate[0])
     return Banding(stats(_slope(y, u)), np.column_stack([mean, np.sqrt(np.diag(cov))]),
                    p_linear, band, core_rate, (float(ratio), float(ratio_se)))
+
+
+def relaxation_fit(t, x):
+    """The approach of a series to its steady value, x(t) = x_inf + (x_0 - x_inf)
+    exp(-t / tau), least squares with errors from the residual scatter. Returns
+    (x_inf, its SE, tau, its SE), or None when the fit does not converge or tau is not
+    resolved (the series has not started relaxing or relaxed within its first point)."""
+    from scipy.optimize import curve_fit
+    t, x = np.asarray(t, dtype=float), np.asarray(x, dtype=float)
+    t = t - t[0]
+
+    def law(tt, x_inf, x0, tau):
+        return x_inf + (x0 - x_inf) * np.exp(-tt / tau)
+
+    try:
+        popt, cov = curve_fit(law, t, x, p0=(x[-len(x) // 4:].mean(), x[0], t[-1] / 4),
+                              bounds=([-np.inf, -np.inf, 1e-9], [np.inf, np.inf, 100 * t[-1]]),
+                              max_nfev=20000)
+    except (RuntimeError, ValueError):
+        return None
+    err = np.sqrt(np.diag(cov))
+    if not np.all(np.isfinite(err)) or err[2] > popt[2]:
+        return None
+    return float(popt[0]), float(err[0]), float(popt[2]), float(err[2])
+
+
+def first_crossing(s, f, level: float = 1.0):
+    """The first s at which the profile f(s) reaches `level` from below (linear
+    interpolation between bins), or nan if it never does: e.g. the depletion width of a
+    volume fraction profile over its bulk value, from the channel edge."""
+    s, f = np.asarray(s, dtype=float), np.asarray(f, dtype=float)
+    above = np.flatnonzero(f >= level)
+    if len(above) == 0 or above[0] == 0:
+        return float("nan") if len(above) == 0 else float(s[0])
+    k = above[0]
+    return float(s[k - 1] + (level - f[k - 1]) * (s[k] - s[k - 1]) / (f[k] - f[k - 1]))
+
+
+def rpf_stress_from_density(y, mass_density, box_height: float, g: float):
+    """The signed S_yx that the body force +g (first half) / -g (second half) per unit mass
+    requires in steady state for a measured mass density profile (particle centres per
+    slab times their masses, uniform bins over [0, box_height)): S = g int_y^{H/2} rho in
+    the first half and -g int_y^{3H/2} rho in the second. With colloids the mass sits at
+    their centres, so migration makes rho non-uniform and the stress non-linear; for a
+    uniform rho this is rpf_shear_stress(signed=True)."""
+    y = np.asarray(y, dtype=float)
+    rho = np.asarray(mass_density, dtype=float)
+    dy = box_height / len(y)
+    edges = np.arange(len(y) + 1) * dy
+    cumulative = np.concatenate([[0.0], np.cumsum(rho) * dy])     # int_0^edge rho
+
+    def mass_below(x):
+        return np.interp(x, edges, cumulative)
+
+    H = 0.5 * box_height
+    first = np.mod(y, box_height) < H
+    return np.where(first, g * (mass_below(0.5 * H) - mass_below(y)),
+                    -g * (mass_below(1.5 * H) - mass_below(y)))

@@ -128,3 +128,43 @@ def steady_state_drift(series, parts: int = 4):
     chunks = np.array_split(np.asarray(series, dtype=float), parts)
     first, last = stress_mean(chunks[0], 5), stress_mean(chunks[-1], 5)
     return last.mean - first.mean, float(np.hypot(first.sem, last.sem))
+
+
+def superposition_shift(phi_local, phi_ref: float, eta0=bicerano):
+    """The concentration shift a_phi = eta0_r(phi_ref) / eta0_r(phi_local) (Bicerano's
+    zero-shear law by default): a local point (Pe, eta_r) at phi_local maps onto the curve
+    of phi_ref as (Pe / a_phi, eta_r a_phi), exactly so when eta_r / eta0_r is one function
+    of Pe eta0_r (a master curve in the reduced rate)."""
+    return np.asarray(eta0(phi_ref), dtype=float) / np.asarray(eta0(phi_local), dtype=float)
+
+
+def poiseuille_local_rheology(s, v, v_se, phi_local, half_width: float, rho: float,
+                              accel: float, eta_s: float, d0: float, radius: float,
+                              margin: float, phi_ref: float, draws: int = 200, seed: int = 1):
+    """The local rheology of a reverse-Poiseuille channel (the paper's section 3.5): from the
+    folded velocity profile v(s) (s the distance from the channel edge, in [0, H/2]) the
+    local shear rate (flow.local_viscosity: central differences of a cubic spline) and the
+    imposed stress rho accel (H/2 - s) give eta(s), at midpoints at least `margin` from the
+    centreline; eta_r = eta / eta_s, Pe = rate R^2 / D0, the local volume fraction
+    interpolated there, and the shifted (Pe / a_phi, eta_r a_phi) onto phi_ref
+    (superposition_shift). Errors: the spread over `draws` profiles perturbed by v_se (bins
+    taken as independent). Returns a dict of arrays: s, rate, Pe, eta_r, eta_r_se, phi,
+    a_phi, Pe_shifted, eta_r_shifted, eta_r_shifted_se."""
+    from .flow import local_viscosity
+    s, v, v_se = (np.asarray(a, dtype=float) for a in (s, v, v_se))
+    spacing = float(np.mean(np.diff(s)))
+    box = 4 * half_width                              # two channels of width 2 half_width
+
+    def reduce(profile):
+        mid, rate, stress, eta = local_viscosity(s, profile, box, rho, accel, spacing, margin)
+        return mid, rate, eta / eta_s
+
+    mid, rate, eta_r = reduce(v)
+    rng = np.random.default_rng(seed)
+    noisy = np.array([reduce(v + v_se * rng.normal(size=v.size))[2] for _ in range(draws)])
+    eta_r_se = noisy.std(axis=0, ddof=1)
+    phi = np.interp(mid, s, np.asarray(phi_local, dtype=float))
+    a = superposition_shift(phi, phi_ref)
+    pe = rate * radius**2 / d0
+    return dict(s=mid, rate=rate, Pe=pe, eta_r=eta_r, eta_r_se=eta_r_se, phi=phi, a_phi=a,
+                Pe_shifted=pe / a, eta_r_shifted=eta_r * a, eta_r_shifted_se=eta_r_se * a)
