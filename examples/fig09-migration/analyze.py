@@ -102,6 +102,10 @@ def measure(run, c):
     c.update(s=s, v=v, v_se=v_se, v_spread=v_spread, fit=fit, eta_se=eta_se)
     vmax, vmean = v.max(), v.mean()
     c["bluntness"] = vmax / (1.5 * vmean)
+    # its error from the blocks (each folded free of the box drift, as in folded)
+    late_blocks = u_sol[late] - u_sol[late].mean(axis=1, keepdims=True)
+    c["bluntness_se"] = mean_sem([f.max() / (1.5 * f.mean()) for f in
+                                  (fold_halves(y, b, height, -1)[1] for b in late_blocks)])[1]
     c["Pe"] = vmax / (c["H"] / 2) * R_COLLOID**2 / D0
     if c["phi"] > 0:
         times, _, n_col, _ = chunks_in_time(run, "col", c)
@@ -211,6 +215,17 @@ def main(run_dir=".", mode="quick"):
                        c["eta0"], np.nan, *c.get("stress_ratio", (np.nan, np.nan))))
         ax11.errorbar([c["Pe"]], [c["ratio"][0]], yerr=[c["ratio"][1]], fmt="o", label=label)
     suspensions = [c for c in cases if c["phi"] > 0]
+    controls = {c["accel"]: c for c in cases if c["phi"] == 0}
+    for c in suspensions:
+        ref = controls.get(c["accel"])
+        if ref is not None:
+            d = c["bluntness"] - ref["bluntness"]
+            dse = np.hypot(c["bluntness_se"], ref["bluntness_se"])
+            fig10.say(f"paper: the suspension's profile is flattened at the centre: phi "
+                      f"{c['phi']:.2f}, accel {c['accel']:g}: bluntness {c['bluntness']:.4f} +- "
+                      f"{c['bluntness_se']:.4f} against the solvent's {ref['bluntness']:.4f} +- "
+                      f"{ref['bluntness_se']:.4f} at the same force: {d:+.4f} +- {dse:.4f} "
+                      f"({d / dse:+.1f} SE)")
     for c in suspensions:
         r, se = c["ratio"]
         fig9.say(f"paper: enriched at the centre, depleted at the walls: phi {c['phi']:.2f},"
