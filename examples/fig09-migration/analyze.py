@@ -100,6 +100,8 @@ def measure(run, c):
     eta_se = mean_sem([rpf_viscosity(y, b, height, MASS_DENSITY, c["accel"]).eta
                        for b in u_sol[late]])[1]
     c.update(s=s, v=v, v_se=v_se, v_spread=v_spread, fit=fit, eta_se=eta_se)
+    # the solvent's number density across the channel
+    c["n_sol"] = folded(y, n_sol[late], height, +1)[1:3]
     vmax, vmean = v.max(), v.mean()
     c["bluntness"] = vmax / (1.5 * vmean)
     # its error from the blocks (each folded free of the box drift, as in folded)
@@ -107,8 +109,11 @@ def measure(run, c):
     c["bluntness_se"] = mean_sem([f.max() / (1.5 * f.mean()) for f in
                                   (fold_halves(y, b, height, -1)[1] for b in late_blocks)])[1]
     c["Pe"] = vmax / (c["H"] / 2) * R_COLLOID**2 / D0
+    c["u_col"] = (np.full_like(s, np.nan), np.full_like(s, np.nan))
     if c["phi"] > 0:
-        times, _, n_col, _ = chunks_in_time(run, "col", c)
+        times, _, n_col, u_col = chunks_in_time(run, "col", c)
+        # the colloids' velocity (their centres per slab), against the solvent's
+        c["u_col"] = folded(y, u_col[late], height, -1)[1:3]
         phi_blocks = np.array([sphere_volume_fraction(y, n, R_COLLOID, height) for n in n_col])
         bulk = phi_blocks.mean()
         s, phi, phi_se, phi_spread = folded(y, phi_blocks[late] / bulk, height, +1)
@@ -179,8 +184,15 @@ def main(run_dir=".", mode="quick"):
         parabola = 6 * c["v"].mean() * u * (1 - u)      # the same flow rate, Newtonian
         ax10.errorbar(c["s"], c["v"], yerr=c["v_se"], fmt="o", ms=3, label=label)
         ax10.plot(c["s"], parabola, "--", lw=0.8)
-        rows10 += [(c["phi"], c["accel"], si, vi, ei, pi)
-                   for si, vi, ei, pi in zip(c["s"], c["v"], c["v_se"], parabola)]
+        rows10 += [(c["phi"], c["accel"], si, vi, ei, pi, ni, nie, ui, uie)
+                   for si, vi, ei, pi, ni, nie, ui, uie in
+                   zip(c["s"], c["v"], c["v_se"], parabola, *c["n_sol"], *c["u_col"])]
+        slip = c["u_col"][0] - c["v"]
+        if c["phi"] > 0:
+            fig10.say(f"{label}: colloid minus solvent velocity across the channel: "
+                      f"{np.nanmean(slip):+.4f} on average, at most {np.nanmax(np.abs(slip)):.4f} "
+                      f"(v_max {c['v'].max():.3f}); solvent density {c['n_sol'][0].min():.3f}-"
+                      f"{c['n_sol'][0].max():.3f} (lower where colloids gather)")
         if "stress_ratio" in c:
             k, k_se = c["stress_ratio"]
             fig10.say(f"{label}: measured S_yx (compute stress/rot/atom per slab) / the force "
@@ -194,7 +206,8 @@ def main(run_dir=".", mode="quick"):
             fig10.compare(f"solvent viscosity from its parabola ({label})", c["fit"].eta,
                           target=ETA_S, se=c["eta_se"], what="eta_s of the set")
             rows11.append((0.0, c["accel"], c["Pe"], np.nan, np.nan, c["bluntness"], c["Ma"],
-                           c["fit"].eta, c["eta_se"], *c.get("stress_ratio", (np.nan, np.nan))))
+                           c["fit"].eta, c["eta_se"], *c.get("stress_ratio", (np.nan, np.nan)),
+                           np.nan))
             continue
         fig9.say(f"{label}: centre/edge phi ratio {c['ratio'][0]:.3f} +- {c['ratio'][1]:.3f}"
                  f" over the second half; by quarter of the run "
@@ -212,7 +225,8 @@ def main(run_dir=".", mode="quick"):
         rows9 += [(c["phi"], c["accel"], c["Pe"], si / c["H"], p, e)
                   for si, p, e in zip(c["s"], c["phi_s"], c["phi_se"])]
         rows11.append((c["phi"], c["accel"], c["Pe"], *c["ratio"], c["bluntness"], c["Ma"],
-                       c["eta0"], np.nan, *c.get("stress_ratio", (np.nan, np.nan))))
+                       c["eta0"], np.nan, *c.get("stress_ratio", (np.nan, np.nan)),
+                       c["phi_spread"]))
         ax11.errorbar([c["Pe"]], [c["ratio"][0]], yerr=[c["ratio"][1]], fmt="o", label=label)
     suspensions = [c for c in cases if c["phi"] > 0]
     controls = {c["accel"]: c for c in cases if c["phi"] == 0}
@@ -244,14 +258,16 @@ def main(run_dir=".", mode="quick"):
     ax11.set_ylabel("centre / edge volume fraction")
     fig9.save(["phi", "accel", "Pe", "s_over_H", "phi_over_bulk", "se"], rows9,
               fmt=[".4f", "g", ".3f", ".4f", ".4f", ".4f"])
-    fig10.save(["phi", "accel", "s", "u_x", "se", "parabola"], rows10,
-               fmt=[".4f", "g", ".4f", ".5f", ".5f", ".5f"])
+    fig10.save(["phi", "accel", "s", "u_x", "se", "parabola", "n_solvent", "n_solvent_se",
+                "u_colloid", "u_colloid_se"], rows10,
+               fmt=[".4f", "g", ".4f", ".5f", ".5f", ".5f", ".4f", ".4f", ".5f", ".5f"])
     if stress_rows:
         fig10.table("stress", ["phi", "accel", "s", "S_yx", "S_yx_se", "S_yx_imposed", "N1",
                                "N1_se", "N2", "N2_se"], stress_rows)
     fig11.save(["phi", "accel", "Pe", "centre_edge", "centre_edge_se", "bluntness", "Ma",
-                "eta", "eta_se", "stress_balance", "stress_balance_se"], rows11,
-               fmt=[".4f", "g", ".3f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f"])
+                "eta", "eta_se", "stress_balance", "stress_balance_se", "phi_symmetry"], rows11,
+               fmt=[".4f", "g", ".3f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f",
+                    ".3f"])
     return cases
 
 
