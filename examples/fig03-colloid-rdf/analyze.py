@@ -17,11 +17,10 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from dpdrot import mean_sem, rdf, read_dump_box, read_dump_frames  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
-from dpdrot.params import ETA_S, KT, R_COLLOID, colloid_volume, value  # noqa: E402
+from dpdrot.params import D0, R_COLLOID, colloid_volume, value  # noqa: E402
 from dpdrot.stats import group_diffusion  # noqa: E402
 from dpdrot.structure import carnahan_starling_contact, first_peak, unwrap  # noqa: E402
 
-D0 = KT / (6 * np.pi * ETA_S * R_COLLOID)
 
 
 def long_time_diffusion(path, frame_time):

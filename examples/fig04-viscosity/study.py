@@ -20,7 +20,6 @@ of earlier, interrupted invocations included)."""
 
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 
@@ -30,12 +29,11 @@ sys.path.insert(0, str(REPO / "python"))
 sys.path.insert(0, str(HERE))
 
 from analyze import main as analyze  # noqa: E402
-from dpdrot.params import ETA_S, ETA_S_STANDARD, KT, R_COLLOID, value  # noqa: E402
+from dpdrot.params import D0, ETA_S, ETA_S_STANDARD, R_COLLOID, value  # noqa: E402
 from dpdrot.rheology import bicerano  # noqa: E402
 from dpdrot.study import figure_study, viscosity_run_length  # noqa: E402
 
 DT = value("dt_production")
-D0 = KT / (6 * math.pi * ETA_S * R_COLLOID)
 # Pe per volume fraction: the lowest Pe at which a case reaches its error in affordable time
 # (Figure 4's full mode)
 PE = {0.0: 5, 0.05: 5, 0.1: 2, 0.2: 2, 0.3: 1, 0.4: 1, 0.5: 0.5, 0.6: 0.5}

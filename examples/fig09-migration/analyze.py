@@ -22,7 +22,6 @@ Writes fig09.png + fig09.csv (phi(s) / phi_bulk of every suspension), fig10.png 
 (velocity profiles and their parabolas) and fig11.png + fig11.csv (the centre/edge ratio
 against Pe). Errors come from the output blocks of the second half of each run."""
 
-import math
 import sys
 from pathlib import Path
 
@@ -33,10 +32,9 @@ from dpdrot import (centre_fit, fold_halves, mean_sem, read_ave_chunk,  # noqa: 
                     rpf_viscosity, slab_stress, sphere_volume_fraction)
 from dpdrot.flow import first_crossing, relaxation_fit, rpf_stress_from_density  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
-from dpdrot.params import ETA_S, KT, R_COLLOID, SOLVENT_DENSITY, value  # noqa: E402
+from dpdrot.params import D0, ETA_S, R_COLLOID, SOLVENT_DENSITY, value  # noqa: E402
 from dpdrot.solvent import groot_warren_sound_speed  # noqa: E402
 
-D0 = KT / (6 * math.pi * ETA_S * R_COLLOID)
 MASS_DENSITY = SOLVENT_DENSITY    # solvent mass 1 (the set); the colloids are neutrally buoyant
 SOLVENT_MASS = 1.0
 

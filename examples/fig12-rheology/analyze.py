@@ -19,7 +19,7 @@ from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.rheology import (bicerano, cross_fit, lees_edwards_cases,  # noqa: E402
                              poiseuille_local_rheology, steady_state_drift)
 
-from dpdrot.params import ETA_S, KT, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
+from dpdrot.params import D0, ETA_S, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
 from dpdrot.structure import BOND_CUT, bond_order, bond_order_random, find_strings  # noqa: E402
 
 # the Couette volume fraction onto which the Poiseuille points are shifted
@@ -27,7 +27,6 @@ PHI_REF = 0.3
 # the zero-shear plateau of the normal-stress coefficients: the points at or below this Pe
 PE_PLATEAU = 1.0
 MARKERS = {0.3: "o", 0.5: "s"}
-D0 = KT / (6 * np.pi * ETA_S * R_COLLOID)
 
 
 def sign_word(mean, se):

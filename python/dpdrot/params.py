@@ -127,6 +127,9 @@ ETA_S = value("eta_s")
 ETA_S_STANDARD = value("eta_s_standard")
 # the colloid's measured hydrodynamic (drag) radius at the production step and its error
 R_HYDRO, R_HYDRO_SE = value("R_hydro"), value("R_hydro_se")
+# the colloid's Stokes-Einstein diffusion coefficient, the Brownian scale of Pe = gdot R^2 / D0
+# (examples/common/couette.lmp computes the same from the set)
+D0 = KT / (6 * math.pi * ETA_S * R_COLLOID)
 
 
 def colloid_volume(radius: float = R_COLLOID) -> float:
