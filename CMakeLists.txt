@@ -71,6 +71,27 @@ find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 # --- the physics, header-only: kernel + noise ---------------------------------------
 add_library(dpdrot_kernel INTERFACE)
 target_include_directories(dpdrot_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
+# no errno, no trapping floating point: the sweep's lanes (conditional square roots,
+# std::floor) may then run on SIMD lanes; -fopenmp-simd honours "omp simd" without OpenMP;
+# no contraction into FMAs, so that the plugin rounds as LAMMPS does (fix mvv/rot at lambda
+# 1/2 is fix nve/sphere bit for bit) and a native build's trajectories stay those of a
+# portable one but for the lanes' exp (FMA would gain about 8 %, doc/benchmarks.md).
+# The plugin and the kernel tests are compiled alike.
+target_compile_options(dpdrot_kernel INTERFACE -fno-math-errno -fno-trapping-math -fopenmp-simd
+  -ffp-contract=off)
+# the host's instruction set (AVX2/AVX-512 lanes and FMA); OFF builds a portable plugin
+# (e.g. for a cluster whose nodes differ from the build host), whose sweep takes the scalar
+# passes. Either build gives the same physics; the lanes' exp changes the last bits.
+option(DPDROT_NATIVE "Build the plugin for the host's instruction set (-march=native)" ON)
+if(DPDROT_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native DPDROT_HAVE_MARCH_NATIVE)
+  if(DPDROT_HAVE_MARCH_NATIVE)
+    target_compile_options(dpdrot_kernel INTERFACE -march=native)
+  else()
+    message(STATUS "DPD-ROT: the compiler has no -march=native; building portable code")
+  endif()
+endif()
 
 # --- the plugin ---------------------------------------------------------------------
 set(DPDROT_SOURCES src/dpdrotplugin.cpp src/pair_dpd_rot.cpp src/pair_exp_colloid.cpp
@@ -82,7 +103,7 @@ endif()
 add_library(dpdrotplugin MODULE ${DPDROT_SOURCES})
 target_include_directories(dpdrotplugin PRIVATE ${LAMMPS_HEADER_DIR})
 target_link_libraries(dpdrotplugin PRIVATE LAMMPS::lammps dpdrot_kernel)
-target_compile_options(dpdrotplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
+target_compile_options(dpdrotplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
 if(DPDROT_OPENMP)
   target_include_directories(dpdrotplugin PRIVATE ${LAMMPS_HEADER_DIR}/OPENMP)
   target_compile_definitions(dpdrotplugin PRIVATE DPDROT_HAVE_OPENMP)

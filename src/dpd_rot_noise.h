@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace DPDRot {
 
@@ -146,6 +147,88 @@ class PairNoise {
         xi[1] = s * r123::uneg11<double>(rnd[2]);
         xi[2] = s * r123::uneg11<double>(rnd[3]);
       }
+    }
+  }
+
+  // The Gaussian draw of many pairs at once (the sweep's noise pass): lanes [0, n) get
+  // xi_par and, where shear[a], xi (else 0), the very numbers of draw<NOISE_GAUSSIAN>: the
+  // counters and Philox4x32-10 run on SIMD lanes, the ziggurat's fast path follows, and a
+  // pair with a rejection among its words (about 5 %) is drawn again by draw().
+  struct Lanes {
+    std::vector<uint64_t> tag_i, tag_j;
+    std::vector<uint8_t> shear;
+    std::vector<uint32_t> c0, c1, c3, r0, r1, r2, r3;
+    void resize(size_t n)
+    {
+      for (auto *v : {&tag_i, &tag_j}) if (v->size() < n) v->resize(n);
+      if (shear.size() < n) shear.resize(n);
+      for (auto *v : {&c0, &c1, &c3, &r0, &r1, &r2, &r3}) if (v->size() < n) v->resize(n);
+    }
+  };
+  void gaussian_lanes(int n, uint64_t step, Lanes &L, double *__restrict xi_par,
+                      double *__restrict xi0, double *__restrict xi1, double *__restrict xi2) const
+  {
+    const uint64_t *__restrict ti = L.tag_i.data(), *__restrict tj = L.tag_j.data();
+    uint32_t *__restrict c0 = L.c0.data(), *__restrict c1 = L.c1.data(), *__restrict c3 = L.c3.data();
+    uint32_t *__restrict r0 = L.r0.data(), *__restrict r1 = L.r1.data(),
+                         *__restrict r2 = L.r2.data(), *__restrict r3 = L.r3.data();
+    const uint32_t c2 = static_cast<uint32_t>(step), step_hi = static_cast<uint32_t>(step >> 32);
+    // the counters of draw()
+#pragma omp simd
+    for (int a = 0; a < n; a++) {
+      const uint64_t lo = ti[a] < tj[a] ? ti[a] : tj[a], hi = ti[a] < tj[a] ? tj[a] : ti[a];
+      c0[a] = static_cast<uint32_t>(lo);
+      c1[a] = static_cast<uint32_t>(hi);
+      c3[a] = step_hi ^ static_cast<uint32_t>(lo >> 32) ^ (static_cast<uint32_t>(hi >> 32) << 16);
+    }
+    // Philox4x32-10 (Random123's rounds and key schedule)
+    const uint32_t k0 = key_[0], k1 = key_[1];
+#pragma omp simd
+    for (int a = 0; a < n; a++) {
+      uint32_t x0 = c0[a], x1 = c1[a], x2 = c2, x3 = c3[a], kk0 = k0, kk1 = k1;
+      for (int round = 0; round < 10; round++) {
+        const uint64_t p0 = static_cast<uint64_t>(0xD2511F53u) * x0;
+        const uint64_t p1 = static_cast<uint64_t>(0xCD9E8D57u) * x2;
+        const uint32_t y0 = static_cast<uint32_t>(p1 >> 32) ^ x1 ^ kk0;
+        const uint32_t y2 = static_cast<uint32_t>(p0 >> 32) ^ x3 ^ kk1;
+        x1 = static_cast<uint32_t>(p1);
+        x3 = static_cast<uint32_t>(p0);
+        x0 = y0;
+        x2 = y2;
+        kk0 += 0x9E3779B9u;
+        kk1 += 0xBB67AE85u;
+      }
+      r0[a] = x0;
+      r1[a] = x1;
+      r2[a] = x2;
+      r3[a] = x3;
+    }
+    // the ziggurat's fast path; the rest by draw()
+    const ZigguratTables &z = ziggurat_tables;
+    for (int a = 0; a < n; a++) {
+      auto fast = [&](uint32_t u, bool &ok) {
+        const int32_t hz = static_cast<int32_t>(u);
+        const uint32_t iz = u & 127u;
+        ok = ok && ziggurat_abs(hz) < z.kn[iz];
+        return hz * z.wn[iz];
+      };
+      bool ok = true;
+      const double sign = ti[a] < tj[a] ? 1.0 : -1.0;
+      xi_par[a] = fast(r0[a], ok);
+      if (L.shear[a]) {
+        xi0[a] = sign * fast(r1[a], ok);
+        xi1[a] = sign * fast(r2[a], ok);
+        xi2[a] = sign * fast(r3[a], ok);
+      } else {
+        xi0[a] = xi1[a] = xi2[a] = 0.0;
+      }
+      if (ok) continue;
+      double xi[3] = {0.0, 0.0, 0.0};
+      if (L.shear[a]) draw<NOISE_GAUSSIAN, true>(step, ti[a], tj[a], xi_par[a], xi);
+      else draw<NOISE_GAUSSIAN, false>(step, ti[a], tj[a], xi_par[a], xi);
+      xi0[a] = xi[0];
+      xi1[a] = xi[1];
+      xi2[a] = xi[2];
     }
   }
 

@@ -256,6 +256,7 @@ void FixShardlowRot::setup(int vflag)
   virial_setup();
   check_setup();
   built_at = -1;    // atoms, lists and coefficients may all have changed since the last run
+  constants_at = -1;
 }
 
 /* a cell whose centre a rank owns reaches half a cell beyond its sub-domain, and the
@@ -323,6 +324,7 @@ void FixShardlowRot::index_atoms()
   tagint max_tag = 0;
   for (int i = 0; i < nall; i++) max_tag = std::max(max_tag, tag[i]);
   canonical_by_array = max_tag <= std::max<tagint>(1000000, 4 * static_cast<tagint>(nall));
+  tag_range = max_tag + 1;
   canonical_hash.clear();
   if (canonical_by_array) {
     canonical_by_tag.resize(max_tag + 1);
@@ -485,8 +487,27 @@ void FixShardlowRot::order_sweep(const std::vector<size_t> &order)
       return tag_i < o.tag_i || (tag_i == o.tag_i && tag_j < o.tag_j);
     }
   };
+  // by_tag: grouped by bucket, each bucket in tag order. Dense tags (a range of at most
+  // two per pair): three stable counting sorts (by the second tag, the first, the bucket);
+  // else a comparison sort per bucket
   std::vector<TagOrder> by_tag(sweep.size());
-  {
+  const bool radix = tag_range <= 2 * static_cast<tagint>(sweep.size());
+  if (radix) {
+    std::vector<TagOrder> sorted(sweep.size());
+    std::vector<int> slots;
+    auto counting_sort = [&](const std::vector<TagOrder> &in, std::vector<TagOrder> &out,
+                             size_t range, auto key) {
+      slots.assign(range + 1, 0);
+      for (const TagOrder &o : in) slots[key(o) + 1]++;
+      for (size_t k = 1; k <= range; k++) slots[k] += slots[k - 1];
+      for (const TagOrder &o : in) out[slots[key(o)]++] = o;
+    };
+    for (size_t k = 0; k < sweep.size(); k++)
+      sorted[k] = {sweep[k].tag_i, sweep[k].tag_j, static_cast<int>(k)};
+    counting_sort(sorted, by_tag, tag_range, [](const TagOrder &o) { return o.tag_j; });
+    counting_sort(by_tag, sorted, tag_range, [](const TagOrder &o) { return o.tag_i; });
+    counting_sort(sorted, by_tag, count.size() - 1, [&](const TagOrder &o) { return order[o.k]; });
+  } else {
     std::vector<int> fill(count.begin(), count.end() - 1);
     for (size_t k = 0; k < sweep.size(); k++)
       by_tag[fill[order[k]]++] = {sweep[k].tag_i, sweep[k].tag_j, static_cast<int>(k)};
@@ -495,7 +516,7 @@ void FixShardlowRot::order_sweep(const std::vector<size_t> &order)
   for (size_t b = 0; b + 1 < count.size(); b++) {
     const int n = count[b + 1] - count[b];
     TagOrder *const first = by_tag.data() + count[b];
-    if (n > 1) std::sort(first, first + n);
+    if (n > 1 && !radix) std::sort(first, first + n);
     // dealt out with a stride (n <= stride keeps the tag order)
     int *const out = perm.data() + count[b];
     int k = 0;
@@ -550,13 +571,17 @@ void FixShardlowRot::initial_integrate(int vflag)
   // a box that changed at the end of the last step (fix deform) left the ghosts at
   // their old images: refresh them before pairs are formed across the boundary
   if (domain->box_change) comm->forward_comm();
+  const double dt = update->dt;
   if (neighbor->lastcall != built_at) build_sweep();
+  if (neighbor->lastcall != constants_at || dt != constants_dt) {
+    set_constants(dt);
+    constants_at = neighbor->lastcall;
+  }
   // increments of ghost canonical copies: zero between colours (pack_reverse_comm)
   if (static_cast<int>(dv.size()) < 3 * atom->nmax) {
     dv.assign(3 * atom->nmax, 0.0);
     dw.assign(3 * atom->nmax, 0.0);
   }
-  const double dt = update->dt;
   prepare_active(dt);
   // a scene pays only for what it uses: one rank has no ghost canonical copies, a
   // box at rest no image velocities, most steps no virial
@@ -610,9 +635,8 @@ void FixShardlowRot::prepare_active(double dt)
   const double kT = pair_view.kT;
   const uint64_t step = static_cast<uint64_t>(update->ntimestep);
   DPDRot::PairState ps;
-  for (int a = 0; a < n; a++) {
-    ActivePair &ap = active[a];
-    const SweepPair &sp = sweep[ap.k];
+  // the scalar pass (pair_update_coefficients), for envelopes the lanes do not evaluate
+  auto exact = [&](const ActivePair &ap, const SweepPair &sp, DPDRot::PairUpdate &out) {
     for (int d = 0; d < 3; d++) ps.del[d] = ap.del[d];
     ps.rsq = ap.rsq;
     ps.lam_ij = sp.lam_ij;
@@ -620,10 +644,79 @@ void FixShardlowRot::prepare_active(double dt)
     DPDRot::dispatch_friction(sp.kind, [&](auto spec) {
       using S = decltype(spec);
       noise.draw<DPDRot::NOISE_GAUSSIAN, S::shear>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
-      DPDRot::pair_update_coefficients<S::env, S::shear>(*sp.coeffs, kT, dt, ps, sp.inertia,
-                                                         ap.update);
+      DPDRot::pair_update_coefficients<S::env, S::shear>(*sp.coeffs, kT, dt, ps, sp.inertia, out);
     });
+  };
+  if (lanes_env == DPDRot::ENV_GENERAL) {
+    for (int a = 0; a < n; a++) exact(active[a], sweep[active[a].k], active[a].update);
+    return;
   }
+
+  // the coefficient pass on SIMD lanes: gather geometry, constants and noise, evaluate,
+  // scatter
+  lanes.resize(n);
+  noise_lanes.resize(n);
+  for (int a = 0; a < n; a++) {
+    const ActivePair &ap = active[a];
+    const PrepPair &pp = prep[ap.k];
+    lanes.dx[a] = ap.del[0];
+    lanes.dy[a] = ap.del[1];
+    lanes.dz[a] = ap.del[2];
+    lanes.rsq[a] = ap.rsq;
+    lanes.set_constants(a, modes[pp.mode], pp.inertia);
+    noise_lanes.tag_i[a] = pp.tag_i;
+    noise_lanes.tag_j[a] = pp.tag_j;
+    noise_lanes.shear[a] = pp.shear;
+  }
+  noise.gaussian_lanes(n, step, noise_lanes, lanes.xi_par.data(), lanes.xi0.data(),
+                       lanes.xi1.data(), lanes.xi2.data());
+  switch (lanes_env) {
+    case DPDRot::ENV_ONE: DPDRot::pair_update_lanes<DPDRot::ENV_ONE>(n, kT, dt, lanes); break;
+    case DPDRot::ENV_HALF: DPDRot::pair_update_lanes<DPDRot::ENV_HALF>(n, kT, dt, lanes); break;
+    default: DPDRot::pair_update_lanes<DPDRot::ENV_QUARTER>(n, kT, dt, lanes); break;
+  }
+  for (int a = 0; a < n; a++) lanes.get(a, active[a].update);
+}
+
+/* what the coefficient lanes read of each swept pair, compact and in sweep order (the
+   tags, the type pair's mode constants, the pair's inertia terms), and the envelope they
+   evaluate: one fixed envelope shared by every pair, else ENV_GENERAL (the scalar passes;
+   also on builds without wide vectors) */
+void FixShardlowRot::set_constants(double dt)
+{
+  const double kT = pair_view.kT;
+  const int ntypes = atom->ntypes;
+  const int *const type = atom->type;
+  modes.resize(static_cast<size_t>(ntypes + 1) * (ntypes + 1));
+  for (int it = 1; it <= ntypes; it++)
+    for (int jt = 1; jt <= ntypes; jt++)
+      modes[it * (ntypes + 1) + jt] =
+          DPDRot::mode_constants(pair_view.coeff(it, jt), pair_view.kind(it, jt).shear, kT, dt);
+  prep.resize(sweep.size());
+  core.resize(sweep.size());
+  lanes_env = DPDRot::ENV_GENERAL;
+  bool uniform = true;
+  for (size_t k = 0; k < sweep.size(); k++) {
+    const SweepPair &sp = sweep[k];
+    PrepPair &pp = prep[k];
+    pp.tag_i = sp.tag_i;
+    pp.tag_j = sp.tag_j;
+    pp.mode = type[sp.i] * (ntypes + 1) + type[sp.j];
+    pp.shear = sp.kind.shear;
+    pp.inertia = DPDRot::inertia_constants(sp.inertia, sp.kind.shear, sp.lam_ij);
+    SweepCore &sc = core[k];
+    sc.ci = sp.ci;
+    sc.cj = sp.cj;
+    sc.lam_ij = sp.lam_ij;
+    sc.inertia = sp.inertia;
+    sc.shear = sp.kind.shear;
+    std::copy(sp.img_i, sp.img_i + 3, sc.img_i);
+    std::copy(sp.img_j, sp.img_j + 3, sc.img_j);
+    if (k == 0) lanes_env = sp.kind.env;
+    uniform = uniform && sp.kind.env == lanes_env;
+  }
+  if (!uniform || !DPDRot::LANES_PAY) lanes_env = DPDRot::ENV_GENERAL;
+  constants_dt = dt;
 }
 
 template <bool GHOSTS, bool VREMAP, bool VIRIAL>
@@ -650,7 +743,7 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
   double dvij[3], wi[3], wj[3], J[3];
   for (int a = active_begin[colour]; a < active_begin[colour + 1]; a++) {
     const ActivePair &ap = active[a];
-    const SweepPair &sp = sweep[ap.k];
+    const SweepCore &sp = core[ap.k];
     const int ci = sp.ci, cj = sp.cj;
     const double *const del = ap.del;
 
@@ -671,7 +764,7 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
       if (mask[ci] & deform_bit) add_image_velocity(h_rate, a[0], a[1], a[2], 1.0, dvij);
       if (mask[cj] & deform_bit) add_image_velocity(h_rate, b[0], b[1], b[2], -1.0, dvij);
     }
-    const bool shear = sp.kind.shear;
+    const bool shear = sp.shear;
     const double lam_ij = sp.lam_ij, lam_ji = 1.0 - sp.lam_ij;
     if (shear) DPDRot::apply_pair_update<true>(ap.update, del, dvij, wi, wj, lam_ij, lam_ji, J);
     else DPDRot::apply_pair_update<false>(ap.update, del, dvij, wi, wj, lam_ij, lam_ji, J);

@@ -102,6 +102,32 @@ class FixShardlowRot : public Fix {
   // found in a branch-free pass, so that no loop mispredicts on the skin shell
   std::vector<ActivePair> active;
   std::vector<int> active_begin;
+  // what the coefficient lanes read (set_constants, at each build and time step): per
+  // swept pair its tags, type pair and inertia terms, per type pair its mode constants;
+  // the envelope of the lanes (ENV_GENERAL: the scalar passes) and the lanes themselves
+  struct PrepPair {
+    tagint tag_i, tag_j;
+    int mode;             // index in modes: itype * (ntypes + 1) + jtype
+    bool shear;
+    DPDRot::InertiaConstants inertia;
+  };
+  std::vector<PrepPair> prep;
+  // what the sequential sweep reads of each swept pair, one cache line per pair (set_constants)
+  struct alignas(64) SweepCore {
+    int ci, cj;
+    double lam_ij;
+    DPDRot::PairInertia inertia;
+    bool shear;
+    int8_t img_i[3], img_j[3];
+  };
+  std::vector<SweepCore> core;
+  std::vector<DPDRot::ModeConstants> modes;
+  DPDRot::Envelope lanes_env = DPDRot::ENV_GENERAL;
+  bigint constants_at = -1;
+  double constants_dt = 0.0;
+  DPDRot::UpdateLanes lanes;
+  DPDRot::PairNoise::Lanes noise_lanes;
+  void set_constants(double dt);
   std::vector<double> dv, dw;     // increments of ghost canonical copies (reverse comm)
   std::vector<double> inv_mass, inv_inertia;  // per atom, at the last build (inv_inertia 0
                                               // for a frozen spin, -1 for zero radius)
@@ -109,6 +135,7 @@ class FixShardlowRot : public Fix {
   // canonical copy of each tag at the last build: an array by tag where tags are dense
   // enough (as LAMMPS's own atom map), else a hash
   bool canonical_by_array;
+  tagint tag_range = 0;           // largest tag + 1 on this rank at the last build
   std::vector<int> canonical_by_tag;
   std::unordered_map<tagint, int> canonical_hash;
   DPDRot::PairNoise noise;

@@ -162,6 +162,50 @@ def test_profile_method_recovers_the_viscosity_law(law):
         assert eta_c == pytest.approx(eta0, rel=0.02)
 
 
+def test_fold_symmetry_p_is_calibrated_and_sees_an_asymmetry():
+    """Symmetric Poisson counts (the upper bound of a repulsive fluid's frozen-in count
+    fluctuations): p is uniform, so p < 0.01 in 1 % of draws (3 binomial SE); halves at
+    2 : 1 density (16 against 8 centres per slab) are flagged at p < 0.001 nearly always;
+    the bins must fold."""
+    from dpdrot.flow import fold_symmetry_p
+    rng = np.random.default_rng(7)
+    draws = 2000
+    p = np.array([fold_symmetry_p(rng.poisson(3.0, 40), 0.5, 2.0) for _ in range(draws)])
+    assert abs(np.mean(p < 0.01) - 0.01) < 3 * np.sqrt(0.01 * 0.99 / draws)
+    assert abs(np.mean(p < 0.5) - 0.5) < 3 * np.sqrt(0.25 / draws)
+    rate = np.r_[np.full(20, 16.0), np.full(20, 8.0)]
+    p = np.array([fold_symmetry_p(rng.poisson(rate), 0.5, 2.0) for _ in range(200)])
+    assert np.mean(p < 0.001) > 0.95
+    with pytest.raises(ValueError):
+        fold_symmetry_p(np.ones(38), 0.5, 2.0)
+
+
+def test_fold_contrasts_p_on_correlated_blocks():
+    """Blocks of symmetric counts with relaxing fluctuations (AR(1), correlation 0.5 per
+    block, 400 blocks in 8 batches of 50, much longer than the relaxation): p is uniform
+    (p < 0.01 in 1 % of runs, p < 0.5 in half, within 3 binomial SE); a 20 % excess in one
+    half is found (p < 0.001); with a relaxation as long as a batch (correlation 0.98) the
+    batch means' lag-1 correlation flags it (> 0.2)."""
+    from dpdrot.flow import fold_contrasts_p
+    rng = np.random.default_rng(3)
+
+    def blocks(rate, n=400, c=0.5):
+        x = np.zeros((n, rate.size))
+        x[0] = rng.normal(size=rate.size)
+        for k in range(1, n):
+            x[k] = c * x[k - 1] + np.sqrt(1 - c**2) * rng.normal(size=rate.size)
+        return rate + np.sqrt(rate) * x
+
+    flat = np.full(40, 4.0)
+    draws = 300
+    p = np.array([fold_contrasts_p(blocks(flat), 0.5, 2.0)[0] for _ in range(draws)])
+    assert abs(np.mean(p < 0.01) - 0.01) < 3 * np.sqrt(0.01 * 0.99 / draws)
+    assert abs(np.mean(p < 0.5) - 0.5) < 3 * np.sqrt(0.25 / draws)
+    tilted = np.r_[np.full(20, 4.8), np.full(20, 4.0)]
+    assert all(fold_contrasts_p(blocks(tilted), 0.5, 2.0)[0] < 0.001 for _ in range(10))
+    assert np.mean([fold_contrasts_p(blocks(flat, c=0.98), 0.5, 2.0)[1] for _ in range(20)]) > 0.2
+
+
 def test_fold_halves_and_sphere_volume_fraction():
     """Folding: an RPF velocity profile (odd between halves, mirror-symmetric in each)
     folds with zero spread; a broken symmetry shows in the spread. Volume fraction: spheres
@@ -201,6 +245,16 @@ def test_fix_output_readers(tmp_path):
     steps, names, data = read_ave_chunk(tmp_path / "c.dat")
     assert list(steps) == [10, 20] and names[-1] == "density/number"
     assert data.shape == (2, 2, 4) and data[1, 1, 3] == 4.0
+    # a run continued from the restart at step 10 appended 20 and 30 again: its outputs
+    # replace those of the interrupted run
+    with open(tmp_path / "c.dat", "a") as f:
+        f.write("20 2 5\n  1 0.5 1 7.0\n  2 1.5 4 8.0\n30 2 5\n  1 0.5 1 9.0\n  2 1.5 4 9.5\n")
+    steps, _, data = read_ave_chunk(tmp_path / "c.dat")
+    assert list(steps) == [10, 20, 30] and data[1, 0, 3] == 7.0 and data[2, 1, 3] == 9.5
+    with open(tmp_path / "t.dat", "a") as f:
+        f.write("200 7 8\n300 9 9\n")
+    _, data = read_ave_time(tmp_path / "t.dat")
+    assert list(data[:, 0]) == [100, 200, 300] and data[1, 1] == 7
 
 
 def test_hydrodynamic_references():

@@ -51,12 +51,15 @@ def test_driven_friction_reads_the_momentum_change():
 
 def test_rotational_friction_at_the_production_step(build, tmp_path):
     """One colloid turning at Omega = 1 with fix shardlow/rot at the set's dt_production
-    (60 time units, about 20 s): its rotational friction stays within 10 % of Stokes's
+    (150 time units, about 50 s): its rotational friction stays within 10 % of Stokes's
     8 pi eta_s R^3 beyond 3 standard errors (measured 0.943 +- 0.021 of it at dt = 0.005,
     0.96 at 0.0002 and 0.84 at 0.01, doc/calibration.md; a colloid whose surface loses its
-    coupling to the solvent, as with gammaS = 0, receives no torque at all)."""
+    coupling to the solvent, as with gammaS = 0, receives no torque at all). 60 time units
+    were too few: between builds that round differently (the same physics, another
+    realization) the block error of the friction alone ranged from 0.012 to 0.036 and the
+    mean from 0.86 to 0.94; at 150, 0.93 +- 0.017 and 0.90 +- 0.014."""
     from calibrate import torque
-    zeta = torque(tmp_path, "shardlow", value("dt_production"), 1.0, 60)
+    zeta = torque(tmp_path, "shardlow", value("dt_production"), 1.0, 150)
     stokes = 8 * np.pi * ETA_S * R_COLLOID**3
     ratio, se = zeta.mean / stokes, zeta.sem / stokes
     assert se < 0.03, (ratio, se)

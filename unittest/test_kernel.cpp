@@ -147,10 +147,13 @@ TEST(Kernel, MatchesPaperMatrixForm)
           PairResult res;
           evaluate_pair_kind<true>(kind, k.c, p, res);
           const Reference ref = paper_matrix_form(k, cons);
-          ASSERT_LT(rel_err(vec(res.f), ref.f), 1e-12) << "cons " << cons << " s " << s;
+          // round-off: the random force (noise_scale 1/sqrt(dt) ~ 30) and the friction
+          // cancel to a force up to 100 x smaller, and on hosts with FMA Eigen's vectorised
+          // products round differently from the kernel's (which contracts none)
+          ASSERT_LT(rel_err(vec(res.f), ref.f), 1e-11) << "cons " << cons << " s " << s;
           if (shear) {
-            ASSERT_LT(rel_err(vec(res.ti), ref.ti), 1e-12);
-            ASSERT_LT(rel_err(vec(res.tj), ref.tj), 1e-12);
+            ASSERT_LT(rel_err(vec(res.ti), ref.ti), 1e-11);
+            ASSERT_LT(rel_err(vec(res.tj), ref.tj), 1e-11);
           } else {
             // standard DPD: the specialisation without shear computes a central force,
             // the one the general kernel (pow envelope, shear terms) gives with gammaS = 0,
@@ -670,4 +673,123 @@ TEST(ExactPairUpdate, FrozenSpinIsTheInfiniteInertiaLimit)
   EXPECT_NEAR(s_perp / n / var_perp, 1.0, tol / std::sqrt(2.0));
   EXPECT_LT(worst_p, 1e-12);
   EXPECT_LT(worst_l, 1e-12);
+}
+
+// ---------------------------------------------------------------------------
+// The sweep's SIMD passes against the scalar evaluators they replace.
+
+// e^(-x) on lanes: a few units in the last place from std::exp over the whole range
+// (series side, exp side, the clamp); exactly 1 at 0.
+TEST(Lanes, ExpNegMatchesExp)
+{
+  EXPECT_EQ(exp_neg(0.0), 1.0);
+  for (double x = 1e-14; x < 700.0; x *= 1.011)
+    EXPECT_NEAR(exp_neg(x), std::exp(-x), 1e-15 * std::exp(-x)) << x;
+  EXPECT_LT(exp_neg(800.0), 1e-300);
+}
+
+// The noise lanes give the very numbers of draw(): both tag orders, 64-bit tags, steps
+// beyond 2^32, pairs with and without shear, the rejection path included (about 5 % of
+// the pairs of 4 words).
+TEST(Lanes, GaussianLanesMatchDraw)
+{
+  PairNoise noise(90210, STREAM_PAIR_UPDATE);
+  std::mt19937_64 rng(5);
+  const int n = 20000;
+  PairNoise::Lanes L;
+  L.resize(n);
+  std::vector<double> xp(n), x0(n), x1(n), x2(n);
+  for (const uint64_t step : {uint64_t(0), uint64_t(123456), (uint64_t(3) << 32) + 17}) {
+    for (int a = 0; a < n; a++) {
+      L.tag_i[a] = 1 + rng() % (a % 7 == 0 ? (uint64_t(1) << 40) : 100000);
+      L.tag_j[a] = 1 + rng() % (a % 5 == 0 ? (uint64_t(1) << 40) : 100000);
+      L.shear[a] = a % 3 != 0;
+    }
+    noise.gaussian_lanes(n, step, L, xp.data(), x0.data(), x1.data(), x2.data());
+    for (int a = 0; a < n; a++) {
+      double p, xi[3] = {0.0, 0.0, 0.0};
+      if (L.shear[a]) noise.draw<NOISE_GAUSSIAN, true>(step, L.tag_i[a], L.tag_j[a], p, xi);
+      else noise.draw<NOISE_GAUSSIAN, false>(step, L.tag_i[a], L.tag_j[a], p, xi);
+      ASSERT_EQ(xp[a], p) << a;
+      ASSERT_EQ(x0[a], xi[0]) << a;
+      ASSERT_EQ(x1[a], xi[1]) << a;
+      ASSERT_EQ(x2[a], xi[2]) << a;
+    }
+  }
+}
+
+// The coefficient lanes against pair_update_coefficients, field by field, for the
+// production set's three type pairs (solvent R 0.27 m 1, colloid R 0.98 m 11.8) at
+// dt 0.005 and 0.05 (both branches of every mode), shear and none, each fixed envelope:
+// equal to round-off (1e-13 of each field's scale).
+TEST(Lanes, CoefficientLanesMatchScalar)
+{
+  struct TypePair {
+    double gammaC, gammaS, rc, ri, rj, mi, mj;
+  };
+  const TypePair types[] = {{4.5, 4.5, 1.0, 0.27, 0.27, 1.0, 1.0},
+                            {500.0, 1800.0, 1.33, 0.27, 0.98, 1.0, 11.8},
+                            {0.045, 0.045, 2.05, 0.98, 0.98, 11.8, 11.8}};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::normal_distribution<double> gauss;
+  const double kT = 1.0;
+  for (const Envelope env : {ENV_ONE, ENV_HALF, ENV_QUARTER}) {
+    const double s = env == ENV_ONE ? 1.0 : env == ENV_HALF ? 0.5 : 0.25;
+    for (const double dt : {0.005, 0.05}) {
+      const int n = 3000;
+      UpdateLanes L;
+      L.resize(n);
+      std::vector<PairUpdate> ref(n);
+      for (int a = 0; a < n; a++) {
+        const TypePair &t = types[a % 3];
+        const bool shear = a % 4 != 0;
+        PairCoeffs c = friction_coeffs(t.gammaC, shear ? t.gammaS : 0.0, s, t.rc);
+        Kind kind = Kind::of(c);
+        PairInertia m{1.0 / t.mi, 1.0 / t.mj, shear ? 1.0 / (0.4 * t.mi * t.ri * t.ri) : 0.0,
+                      shear ? 1.0 / (0.4 * t.mj * t.rj * t.rj) : 0.0};
+        PairState p;
+        Vector3d del;
+        do del = Vector3d(unit(rng), unit(rng), unit(rng)) * t.rc;
+        while (del.norm() >= t.rc || del.norm() < 0.05);
+        for (int d = 0; d < 3; d++) p.del[d] = del[d];
+        p.rsq = del.squaredNorm();
+        p.lam_ij = t.ri / (t.ri + t.rj);
+        p.lam_ji = 1.0 - p.lam_ij;
+        p.xi_par = gauss(rng);
+        for (double &x : p.xi) x = shear ? gauss(rng) : 0.0;
+        dispatch_friction(kind, [&](auto spec) {
+          using S = decltype(spec);
+          pair_update_coefficients<S::env, S::shear>(c, kT, dt, p, m, ref[a]);
+        });
+        L.dx[a] = p.del[0];
+        L.dy[a] = p.del[1];
+        L.dz[a] = p.del[2];
+        L.rsq[a] = p.rsq;
+        L.set_constants(a, mode_constants(c, kind.shear, kT, dt),
+                        inertia_constants(m, kind.shear, p.lam_ij));
+        L.xi_par[a] = p.xi_par;
+        L.xi0[a] = p.xi[0];
+        L.xi1[a] = p.xi[1];
+        L.xi2[a] = p.xi[2];
+      }
+      if (env == ENV_ONE) pair_update_lanes<ENV_ONE>(n, kT, dt, L);
+      else if (env == ENV_HALF) pair_update_lanes<ENV_HALF>(n, kT, dt, L);
+      else pair_update_lanes<ENV_QUARTER>(n, kT, dt, L);
+      for (int a = 0; a < n; a++) {
+        PairUpdate got;
+        L.get(a, got);
+        const PairUpdate &r = ref[a];
+        const double dscale = std::fabs(r.decay_par) + std::fabs(r.decay_perp) + 1e-300;
+        const double nscale = std::fabs(r.noise[0]) + std::fabs(r.noise[1]) +
+                              std::fabs(r.noise[2]) + 1e-300;
+        for (int d = 0; d < 3; d++) {
+          EXPECT_NEAR(got.e[d], r.e[d], 1e-15) << a;
+          EXPECT_NEAR(got.noise[d], r.noise[d], 1e-13 * nscale) << a << " env " << env;
+        }
+        EXPECT_NEAR(got.decay_par, r.decay_par, 1e-13 * dscale) << a << " env " << env;
+        EXPECT_NEAR(got.decay_perp, r.decay_perp, 1e-13 * dscale) << a << " env " << env;
+      }
+    }
+  }
 }

@@ -28,9 +28,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from dpdrot import (centre_fit, fold_halves, mean_sem, read_ave_chunk,  # noqa: E402
-                    rpf_viscosity, slab_stress, sphere_volume_fraction)
-from dpdrot.flow import first_crossing, relaxation_fit, rpf_stress_from_density  # noqa: E402
+from dpdrot import (centre_fit, correlated_mean, fold_halves, mean_sem,  # noqa: E402
+                    read_ave_chunk, rpf_viscosity, slab_stress, sphere_volume_fraction)
+from dpdrot.flow import (first_crossing, fold_contrasts_p, fold_symmetry_p,  # noqa: E402
+                         relaxation_fit, rpf_stress_from_density)
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.params import D0, ETA_S, R_COLLOID, SOLVENT_DENSITY, value  # noqa: E402
 from dpdrot.solvent import groot_warren_sound_speed  # noqa: E402
@@ -83,6 +84,14 @@ def folded(y, blocks, height, parity):
     return s, fold, fold_se, float(np.sqrt(np.mean(spread**2)) / np.sqrt(np.mean(se**2)))
 
 
+def ratio_mean(series):
+    """(mean, SE) of the blocks' centre/edge ratios: the larger of the independent-block
+    error and the autocorrelation error (the structure fluctuates over hundreds of time
+    units, longer than a block)."""
+    mean, se = mean_sem(series)
+    return mean, max(se, correlated_mean(series).sem)
+
+
 def centre_edge(s, phi, H):
     centre, edge = s >= 3 * H / 8, s < H / 8
     return phi[..., centre].mean(axis=-1) / phi[..., edge].mean(axis=-1)
@@ -112,6 +121,15 @@ def measure(run, c):
         times, _, n_col, u_col = chunks_in_time(run, "col", c)
         # the colloids' velocity (their centres per slab), against the solvent's
         c["u_col"] = folded(y, u_col[late], height, -1)[1:3]
+        # the colloids' slip: their velocity less the solvent's, weighted by the colloid
+        # count of each slab, per block (the flow reverses between halves: signed by the
+        # half), over v_max; a rigid sphere in a parabola lags by Faxen's (R^2/6) u'' =
+        # (4/3) (R/H)^2 v_max
+        half = np.where(y < c["H"], 1.0, -1.0)
+        n_late = n_col[late]
+        slip = np.sum(n_late * half * (u_col[late] - u_sol[late]), axis=1) / n_late.sum(axis=1)
+        c["slip"] = [v / vmax for v in mean_sem(slip)]
+        c["faxen"] = -4.0 / 3.0 * (R_COLLOID / c["H"]) ** 2
         phi_blocks = np.array([sphere_volume_fraction(y, n, R_COLLOID, height) for n in n_col])
         bulk = phi_blocks.mean()
         s, phi, phi_se, phi_spread = folded(y, phi_blocks[late] / bulk, height, +1)
@@ -120,7 +138,13 @@ def measure(run, c):
         late_ratio = np.array([centre_edge(s, fold_halves(y, b / bulk, height, 1)[1], c["H"])
                                for b in phi_blocks[late]])
         c.update(phi_s=phi, phi_se=phi_se, phi_spread=phi_spread, quarters=ratios,
-                 ratio=mean_sem(late_ratio), bulk=bulk)
+                 ratio=ratio_mean(late_ratio), bulk=bulk)
+        # the halves' symmetry against the configuration's own count fluctuations (the
+        # block noise misses them: the structure relaxes over hundreds of time units)
+        dy = y[1] - y[0]
+        centres = n_col[late].mean(axis=0) * c["W"] ** 2 * dy
+        c["symmetry_p"] = fold_symmetry_p(centres, dy, 2 * R_COLLOID)
+        c["contrasts_p"] = fold_contrasts_p(n_col[late] * c["W"] ** 2 * dy, dy, 2 * R_COLLOID)
         # the migration time: the centre/edge ratio of every block against time; the
         # depletion width: where phi / phi_bulk first reaches 1 from the edge
         every = np.array([centre_edge(s, fold_halves(y, b / bulk, height, 1)[1], c["H"])
@@ -185,12 +209,12 @@ def main(run_dir=".", mode="quick"):
         rows10 += [(c["phi"], c["accel"], si, vi, ei, pi, ni, nie, ui, uie)
                    for si, vi, ei, pi, ni, nie, ui, uie in
                    zip(c["s"], c["v"], c["v_se"], parabola, *c["n_sol"], *c["u_col"])]
-        slip = c["u_col"][0] - c["v"]
         if c["phi"] > 0:
-            fig10.say(f"{label}: colloid minus solvent velocity across the channel: "
-                      f"{np.nanmean(slip):+.4f} on average, at most {np.nanmax(np.abs(slip)):.4f} "
-                      f"(v_max {c['v'].max():.3f}); solvent density {c['n_sol'][0].min():.3f}-"
-                      f"{c['n_sol'][0].max():.3f} (lower where colloids gather)")
+            fig10.say(f"{label}: colloid slip (velocity less the solvent's, colloid-weighted, "
+                      f"over v_max) {c['slip'][0]:+.4f} +- {c['slip'][1]:.4f} against Faxen's "
+                      f"{c['faxen']:+.4f} for a rigid sphere in the parabola; solvent density "
+                      f"{c['n_sol'][0].min():.3f}-{c['n_sol'][0].max():.3f} (lower where "
+                      f"colloids gather)")
         if "stress_ratio" in c:
             k, k_se = c["stress_ratio"]
             fig10.say(f"{label}: measured S_yx (compute stress/rot/atom per slab) / the force "
@@ -205,13 +229,17 @@ def main(run_dir=".", mode="quick"):
                           target=ETA_S, se=c["eta_se"], what="eta_s of the set")
             rows11.append((0.0, c["accel"], c["Pe"], np.nan, np.nan, c["bluntness"], c["Ma"],
                            c["fit"].eta, c["eta_se"], *c.get("stress_ratio", (np.nan, np.nan)),
-                           np.nan))
+                           np.nan, np.nan, np.nan, np.nan, np.nan))
             continue
         fig9.say(f"{label}: centre/edge phi ratio {c['ratio'][0]:.3f} +- {c['ratio'][1]:.3f}"
                  f" over the second half; by quarter of the run "
                  + ", ".join(f"{r:.3f}" for r in c["quarters"])
                  + f"; the four quarters of phi(y) differ by {c['phi_spread']:.2f} x their"
-                 f" noise; eta0 of the centre fit {c['eta0']:.2f}")
+                 f" block noise, symmetry p = {c['symmetry_p']:.3g} against the configuration's"
+                 f" count fluctuations (fold_symmetry_p), p = {c['contrasts_p'][0]:.3g} from the"
+                 f" blocks' contrasts in up to 8 batches (fold_contrasts_p; the batch means' lag-1"
+                 f" correlation {c['contrasts_p'][1]:+.2f});"
+                 f" eta0 of the centre fit {c['eta0']:.2f}")
         m = c["migration"]
         fig9.say(f"{label}: migration time (exponential approach of the centre/edge ratio, "
                  f"every block) " + (f"tau = {m[2]:.0f} +- {m[3]:.0f} time units towards "
@@ -224,7 +252,7 @@ def main(run_dir=".", mode="quick"):
                   for si, p, e in zip(c["s"], c["phi_s"], c["phi_se"])]
         rows11.append((c["phi"], c["accel"], c["Pe"], *c["ratio"], c["bluntness"], c["Ma"],
                        c["eta0"], np.nan, *c.get("stress_ratio", (np.nan, np.nan)),
-                       c["phi_spread"]))
+                       c["phi_spread"], c["symmetry_p"], c["contrasts_p"][0], *c["slip"]))
         ax11.errorbar([c["Pe"]], [c["ratio"][0]], yerr=[c["ratio"][1]], fmt="o", label=label)
     suspensions = [c for c in cases if c["phi"] > 0]
     controls = {c["accel"]: c for c in cases if c["phi"] == 0}
@@ -263,9 +291,10 @@ def main(run_dir=".", mode="quick"):
         fig10.table("stress", ["phi", "accel", "s", "S_yx", "S_yx_se", "S_yx_imposed", "N1",
                                "N1_se", "N2", "N2_se"], stress_rows)
     fig11.save(["phi", "accel", "Pe", "centre_edge", "centre_edge_se", "bluntness", "Ma",
-                "eta", "eta_se", "stress_balance", "stress_balance_se", "phi_symmetry"], rows11,
+                "eta", "eta_se", "stress_balance", "stress_balance_se", "phi_symmetry",
+                "phi_symmetry_p", "phi_contrasts_p", "slip", "slip_se"], rows11,
                fmt=[".4f", "g", ".3f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f",
-                    ".3f"])
+                    ".3f", ".3g", ".3g", ".4f", ".4f"])
     return cases
 
 

@@ -1,10 +1,13 @@
 #!/usr/bin/python3
-"""Figures 9-11's recorded runs: the full-mode cases of in.fig09, one LAMMPS process each
-in its own folder, then analyze.py on every finished case.
+"""Figures 9-11's recorded runs (and Figure 12's Poiseuille series at phi 0.5): the
+full-mode cases of in.fig09, one LAMMPS process each in its own folder, then analyze.py on
+every finished case.
 
-  /usr/bin/python3 examples/fig09-migration/study.py [workers] [out_dir] [time]
+  /usr/bin/python3 examples/fig09-migration/study.py [workers] [out_dir] [time] [tags]
   (workers 0: no runs, only the analysis; out_dir default build/examples/fig09-study;
-  time: the suspensions' length in time units, default the deck's)
+  time: the length in time units of the migration cases, those with the deck's longest
+  time (phi 0.26), default the deck's;
+  tags: a comma-separated subset of the cases to run, e.g. phi0.26_a0.07,phi0.5_a0.7)
 
 A case resumes from its restart file (written every 500 time units): rerunning with a
 larger time continues every case where it stopped, so a long study spans sessions. A case
@@ -24,12 +27,19 @@ def tag(c):
     return f"phi{c['phi']}_a{c['accel']}"
 
 
-def main(workers="2", out_dir=None, time=None):
+def main(workers="2", out_dir=None, time=None, tags=None):
     cases = deck_cases(HERE / "in.fig09", "full")
+    longest = max(float(c["time"]) for c in cases)
     for c in cases:
-        if time is not None and float(c["phi"]) > 0:
+        if time is not None and float(c["time"]) == longest:
             c["time"] = time
-    cases.sort(key=lambda c: -float(c["time"]))       # the suspensions first
+    if tags:
+        wanted = set(tags.split(","))
+        unknown = wanted - {tag(c) for c in cases}
+        if unknown:
+            raise SystemExit(f"study.py: no case {', '.join(sorted(unknown))} in in.fig09")
+        cases = [c for c in cases if tag(c) in wanted]
+    cases.sort(key=lambda c: -float(c["time"]))       # the longest first
     figure_study(HERE / "in.fig09", cases,
                  Path(out_dir or HERE.parents[1] / "build/examples/fig09-study"), tag,
                  int(workers), analyze)

@@ -22,8 +22,6 @@ from dpdrot.rheology import (bicerano, cross_fit, lees_edwards_cases,  # noqa: E
 from dpdrot.params import D0, ETA_S, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
 from dpdrot.structure import BOND_CUT, bond_order, bond_order_random, find_strings  # noqa: E402
 
-# the Couette volume fraction onto which the Poiseuille points are shifted
-PHI_REF = 0.3
 # the zero-shear plateau of the normal-stress coefficients: the points at or below this Pe
 PE_PLATEAU = 1.0
 MARKERS = {0.3: "o", 0.5: "s"}
@@ -100,10 +98,13 @@ def merge_replicas(reps):
 def poiseuille_series(fig, ax, rpf_dir, couette):
     """Figure 12's Poiseuille series from the recorded reverse-Poiseuille profiles of
     Figures 9-11 (their CSVs in rpf_dir: fig09.csv phi(s), fig10.csv u_x(s), fig10_stress.csv
-    N1(s), N2(s), fig11.csv the cases and the solvent's viscosity): the local eta_r against
-    the local Pe (direct) and shifted onto phi_ref = 0.3 (rheology.superposition_shift, with
-    Bicerano's eta0_r), the shifted points' mean deviation from the Couette phi = 0.3 curve
-    (log-log interpolation, inside its Pe range), and the local N1, N2. Returns the rows of
+    N1(s), N2(s), fig11.csv the cases and the solvent's viscosity): per channel, the local
+    eta_r against the local Pe (direct) and shifted onto phi_ref, the Couette volume
+    fraction nearest the channel's bulk phi (rheology.superposition_shift, with Bicerano's
+    eta0_r); the shifted points' mean deviation from that Couette curve (log-log
+    interpolation, inside its Pe range); the local N1, N2 / (eta_s gdot) and the shifted
+    coefficients Psi a_phi^2 in Brownian units (Psi D0 / (eta_s R^2) = N_r / Pe) at
+    Pe / a_phi. couette maps each Couette phi to its points. Returns the rows of
     fig12_poiseuille.csv."""
     rpf = Path(rpf_dir)
     f9, f10, f11 = (read_csv(rpf / f"fig{n}.csv") for n in ("09", "10", "11"))
@@ -112,12 +113,13 @@ def poiseuille_series(fig, ax, rpf_dir, couette):
     solvent = [float(e) for (p, _), e in zip(cases, f11["eta"]) if p == 0]
     eta_s = solvent[0] if solvent else ETA_S
     fig.say(f"Poiseuille series from {rpf}: eta_s {eta_s:.3f} (the channel's solvent)")
-    c_pe = np.log([c["Pe"] for c in couette])
-    c_eta = np.log([c["eta_r"] for c in couette])
-    out, deviations = [], []
+    out, deviations = [], {}
     for phi, accel in cases:
         if phi == 0:
             continue
+        phi_ref = min(couette, key=lambda f: abs(f - phi))
+        c_pe = np.log([c["Pe"] for c in couette[phi_ref]])
+        c_eta = np.log([c["eta_r"] for c in couette[phi_ref]])
 
         def pick(table, column):
             keep = ((np.abs(np.asarray(table["phi"], dtype=float) - phi) < 1e-3)
@@ -128,36 +130,50 @@ def poiseuille_series(fig, ax, rpf_dir, couette):
         half = s.max() + 0.5 * np.mean(np.diff(s))
         phi_s = phi * np.interp(s, pick(f9, "s_over_H") * 2 * half, pick(f9, "phi_over_bulk"))
         loc = poiseuille_local_rheology(s, u, u_se, phi_s, half, SOLVENT_DENSITY, accel, eta_s,
-                                        D0, R_COLLOID, margin=half / 4, phi_ref=PHI_REF)
-        n1 = n2 = np.full(loc["s"].size, np.nan)
-        if stress is not None:
+                                        D0, R_COLLOID, margin=half / 4, phi_ref=phi_ref)
+        normal = {}
+        for k in ("N1", "N2"):
+            if stress is None:
+                normal[k] = (np.full(loc["s"].size, np.nan),) * 2
+                continue
             scale = eta_s * loc["rate"]
-            n1 = np.interp(loc["s"], pick(stress, "s"), pick(stress, "N1")) / scale
-            n2 = np.interp(loc["s"], pick(stress, "s"), pick(stress, "N2")) / scale
+            normal[k] = tuple(np.interp(loc["s"], pick(stress, "s"), pick(stress, col)) / scale
+                              for col in (k, k + "_se"))
+        a2 = loc["a_phi"] ** 2
+        psi = {k: (normal[k][0] / loc["Pe"] * a2, normal[k][1] / loc["Pe"] * a2)
+               for k in normal}
         label = f"RPF phi {phi:.2f}, accel {accel:g}"
         ax.errorbar(loc["Pe"], loc["eta_r"], yerr=loc["eta_r_se"], fmt="v", mfc="none", ms=4,
                     capsize=1, label=f"{label} (direct)")
         ax.errorbar(loc["Pe_shifted"], loc["eta_r_shifted"], yerr=loc["eta_r_shifted_se"],
-                    fmt="^", ms=4, capsize=1, label=f"{label} (shifted to phi {PHI_REF:g})")
+                    fmt="^", ms=4, capsize=1, label=f"{label} (shifted to phi {phi_ref:g})")
         inside = (np.log(loc["Pe_shifted"]) >= c_pe.min()) & (np.log(loc["Pe_shifted"]) <= c_pe.max())
         if inside.any():
             ref = np.exp(np.interp(np.log(loc["Pe_shifted"][inside]), c_pe, c_eta))
-            deviations += list(loc["eta_r_shifted"][inside] / ref - 1)
+            deviations.setdefault(phi_ref, []).extend(loc["eta_r_shifted"][inside] / ref - 1)
         fig.say(f"{label}: local Pe {loc['Pe'].min():.2g}-{loc['Pe'].max():.2g}, phi "
                 f"{loc['phi'].min():.3f}-{loc['phi'].max():.3f}, eta_r "
-                f"{loc['eta_r'].min():.2f}-{loc['eta_r'].max():.2f}; a_phi "
+                f"{loc['eta_r'].min():.2f}-{loc['eta_r'].max():.2f}; a_phi onto phi {phi_ref:g} "
                 f"{loc['a_phi'].min():.2f}-{loc['a_phi'].max():.2f}; N1/(eta_s gdot) mean "
-                f"{np.nanmean(n1):+.2f}, N2/(eta_s gdot) mean {np.nanmean(n2):+.2f}")
-        out += [(phi, accel, *vals, a, b) for *vals, a, b in
+                f"{np.nanmean(normal['N1'][0]):+.2f}, N2/(eta_s gdot) mean "
+                f"{np.nanmean(normal['N2'][0]):+.2f}")
+        out += [(phi, phi_ref, accel, *vals) for vals in
                 zip(loc["s"], loc["phi"], loc["Pe"], loc["eta_r"], loc["eta_r_se"],
                     loc["a_phi"], loc["Pe_shifted"], loc["eta_r_shifted"],
-                    loc["eta_r_shifted_se"], n1, n2)]
-    if deviations:
-        mean, se = mean_sem(deviations) if len(deviations) > 1 else (deviations[0], np.nan)
+                    loc["eta_r_shifted_se"], *normal["N1"], *normal["N2"], *psi["N1"],
+                    *psi["N2"])]
+    for phi_ref, dev in sorted(deviations.items()):
+        mean, se = mean_sem(dev) if len(dev) > 1 else (dev[0], np.nan)
         fig.say(f"paper: the superposed Poiseuille points continue the Couette ones: mean "
-                f"deviation from the Couette phi {PHI_REF:g} curve {100 * mean:+.1f} % +- "
-                f"{100 * se:.1f} % ({len(deviations)} points, neighbours correlated)")
+                f"deviation from the Couette phi {phi_ref:g} curve {100 * mean:+.1f} % +- "
+                f"{100 * se:.1f} % ({len(dev)} points, neighbours correlated)")
     return out
+
+
+POISEUILLE_COLUMNS = ["phi_bulk", "phi_ref", "accel", "s", "phi", "Pe", "eta_r", "eta_r_se",
+                      "a_phi", "Pe_shifted", "eta_r_shifted", "eta_r_shifted_se", "N1_r",
+                      "N1_r_se", "N2_r", "N2_r_se", "Psi1_shifted", "Psi1_shifted_se",
+                      "Psi2_shifted", "Psi2_shifted_se"]
 
 
 def main(run_dir=".", mode="quick", rpf_dir=None):
@@ -260,14 +276,19 @@ def main(run_dir=".", mode="quick", rpf_dir=None):
                     f"{c['t_sol']} vs {d['t_sol']}")
     poiseuille = []
     if rpf_dir and (Path(rpf_dir) / "fig11.csv").exists():
-        couette = [c for c in main_rows if c["phi_nominal"] == PHI_REF]
+        couette = {phi: [c for c in main_rows if c["phi_nominal"] == phi] for phi in phis}
         poiseuille = poiseuille_series(fig, ax, rpf_dir, couette)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("Pe")
     ax.set_ylabel("relative viscosity eta_r")
     ax.set_title(f"Shear thinning (cf. paper Fig. 12), {mode}; dotted: Bicerano", fontsize=9)
-    ax.legend(fontsize=8)
+    # the range of the values (an unresolved error bar near a channel's centreline would
+    # otherwise set it)
+    values = [c["eta_r"] for c in rows] + [r[POISEUILLE_COLUMNS.index(k)] for r in poiseuille
+                                           for k in ("eta_r", "eta_r_shifted")]
+    ax.set_ylim(0.7 * min(values), 1.5 * max(values))
+    ax.legend(fontsize=6, ncol=2)
     fig.say("paper: strong shear thinning with a low-Pe plateau at phi ~ 0.5, slight "
             "thinning at phi ~ 0.3")
     columns = ["phi", "Pe", "shear_rate", "dt", "time_units", "eta_r", "eta_r_se", "N1_r",
@@ -282,9 +303,7 @@ def main(run_dir=".", mode="quick", rpf_dir=None):
               c["drift"], c["drift_se"], *(end_state(c) or [np.nan] * 3)) for c in rows]
     fig.save(columns, table)
     if poiseuille:
-        fig.table("poiseuille", ["phi_bulk", "accel", "s", "phi", "Pe", "eta_r", "eta_r_se",
-                                 "a_phi", "Pe_shifted", "eta_r_shifted", "eta_r_shifted_se",
-                                 "N1_r", "N2_r"], poiseuille)
+        fig.table("poiseuille", POISEUILLE_COLUMNS, poiseuille)
 
     # fig13: the normal-stress coefficients and their zero-shear plateaus. A plateau Psi0 is
     # defined when the points at Pe <= PE_PLATEAU agree with one value (chi-squared p >=
@@ -333,6 +352,25 @@ def main(run_dir=".", mode="quick", rpf_dir=None):
         elif low:
             fig.say(f"phi {phi:g}: Psi/Psi0 against lambda0 gdot undefined (a plateau is "
                     "undefined); the coefficients are shown in Brownian units")
+    # the Poiseuille channels' local coefficients, shifted onto their Couette phi
+    # (Psi a_phi^2 at Pe / a_phi)
+    channels = sorted({(r[0], r[2]) for r in poiseuille})
+    col = {name: k for k, name in enumerate(POISEUILLE_COLUMNS)}
+    for phi_bulk, accel in channels:
+        pts = [r for r in poiseuille if (r[0], r[2]) == (phi_bulk, accel)]
+        for k, ax in zip(("1", "2"), axes):
+            ax.errorbar([r[col["Pe_shifted"]] for r in pts],
+                        [r[col[f"Psi{k}_shifted"]] for r in pts],
+                        yerr=[r[col[f"Psi{k}_shifted_se"]] for r in pts], fmt="^", mfc="none",
+                        ms=4, capsize=1, label=f"RPF phi {phi_bulk:.2f}, accel {accel:g} "
+                        f"(Psi a_phi^2, shifted to phi {pts[0][1]:g})")
+            values = np.array([r[col[f"Psi{k}_shifted"]] for r in pts])
+            errors = np.array([r[col[f"Psi{k}_shifted_se"]] for r in pts])
+            if np.all(np.isfinite(errors)) and len(pts):
+                mean, se = weighted_mean(values, errors)
+                fig.say(f"RPF phi {phi_bulk:.2f}, accel {accel:g}: shifted Psi{k} a_phi^2 "
+                        f"(Brownian units), weighted mean over the channel {mean:+.4g} +- "
+                        f"{se:.2g} ({mean / se:+.1f} SE; neighbours correlated)")
     for k, ax in zip(("1", "2"), axes):
         ax.set_xscale("log")
         ax.set_yscale("symlog", linthresh=0.1)

@@ -122,10 +122,75 @@ def fold_halves(y, f, box_height: float, parity: int):
     n = len(y)
     if n % 4:
         raise ValueError(f"{n} bins do not fold into four quarters")
-    q = n // 4
-    quarters = np.stack([f[:q], f[2 * q - 1:q - 1:-1], parity * f[2 * q:3 * q],
-                         parity * f[:3 * q - 1:-1]])
-    return y[:q], quarters.mean(axis=0), quarters.std(axis=0, ddof=1)
+    quarters = _quarters(f, parity)
+    return y[:n // 4], quarters.mean(axis=0), quarters.std(axis=0, ddof=1)
+
+
+def _quarters(f, parity: int):
+    """The four quarter-profiles of a profile over two channels, each in the coordinate s
+    from its channel edge (the second half's values times parity)."""
+    q = len(f) // 4
+    return np.stack([f[:q], f[2 * q - 1:q - 1:-1], parity * f[2 * q:3 * q],
+                     parity * f[:3 * q - 1:-1]])
+
+
+def fold_symmetry_p(counts, bin_width: float, min_width: float):
+    """The p-value of the fold's symmetry for a profile of particle counts (the time-averaged
+    number of centres per slab over two channels, a multiple of 4 slabs): the four
+    quarter-profiles, summed into groups of adjacent slabs at least min_width wide (about a
+    particle diameter, beyond which centre positions are nearly uncorrelated), should agree
+    within the configuration's own count fluctuations. Those are at most Poissonian (the
+    structure factor S(0) < 1 in a fluid of repulsive particles; the time average only
+    lowers them), so chi^2 = sum over groups and quarters of (N - N_mean)^2 / N_mean with
+    3 x groups degrees of freedom is an upper bound: a small p means an asymmetry beyond
+    any frozen-in fluctuation (a drive, builder or fold that is not symmetric)."""
+    from scipy.stats import chi2
+    groups = _quarter_groups(counts, bin_width, min_width)
+    mean = groups.mean(axis=0)
+    if np.any(mean <= 0):
+        raise ValueError("a group of slabs holds no particles: widen min_width")
+    statistic = float(np.sum((groups - mean) ** 2 / mean))
+    return float(chi2.sf(statistic, 3 * groups.shape[1]))
+
+
+def fold_contrasts_p(block_counts, bin_width: float, min_width: float, batches: int = 8):
+    """The fold's symmetry from the blocks of a long run: per group of slabs (as in
+    fold_symmetry_p) the three orthogonal contrasts of the quarters (the two halves, and
+    each half's mirror images) as series over the blocks, each averaged over `batches`
+    contiguous batches; each contrast's mean over its batch error is Student-t with
+    batches - 1 degrees of freedom when the batches are longer than the structure's
+    relaxation time (check: the batch means are uncorrelated), mapped to its chi^2(1)
+    equivalent, and chi^2 = their sum with 3 x groups degrees of freedom. Returns (p, the
+    lag-1 autocorrelation of the batch means averaged over the contrasts: well above 0 means
+    the batches are too short and p too small)."""
+    from scipy.stats import chi2, t as student_t
+    groups = np.stack([_quarter_groups(b, bin_width, min_width)
+                       for b in np.asarray(block_counts, dtype=float)])
+    # at least two blocks per batch: fewer batches for a short run, none below 3
+    batches = min(batches, len(groups) // 2)
+    if batches < 3:
+        return float("nan"), float("nan")
+    contrasts = np.concatenate([groups[:, 0] - groups[:, 1], groups[:, 2] - groups[:, 3],
+                                groups[:, 0] + groups[:, 1] - groups[:, 2] - groups[:, 3]],
+                               axis=1)
+    means = np.stack([b.mean(axis=0) for b in np.array_split(contrasts, batches)])
+    t_stat = means.mean(axis=0) / (means.std(axis=0, ddof=1) / np.sqrt(batches))
+    statistic = float(np.sum(chi2.isf(2 * student_t.sf(np.abs(t_stat), batches - 1), 1)))
+    centred = means - means.mean(axis=0)
+    lag1 = float(np.mean(np.sum(centred[1:] * centred[:-1], axis=0) / np.sum(centred**2, axis=0)))
+    return float(chi2.sf(statistic, contrasts.shape[1])), lag1
+
+
+def _quarter_groups(counts, bin_width: float, min_width: float):
+    """The four quarters of a count profile summed into groups of adjacent slabs at least
+    min_width wide (the last group takes the remainder): shape (4, groups)."""
+    counts = np.asarray(counts, dtype=float)
+    if len(counts) % 4:
+        raise ValueError(f"{len(counts)} bins do not fold into four quarters")
+    quarters = _quarters(counts, +1)
+    per_group = max(1, int(np.ceil(min_width / bin_width - 1e-9)))
+    edges = list(range(0, quarters.shape[1] - per_group + 1, per_group))[1:]
+    return np.stack([g.sum(axis=1) for g in np.split(quarters, edges, axis=1)], axis=1)
 
 
 def sphere_volume_fraction(y, centres_density, radius: float, period: float):

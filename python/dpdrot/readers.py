@@ -107,21 +107,29 @@ def read_pair_table(path, keyword=None):
 
 def read_ave_time(path):
     """(columns, data) of a scalar/vector `fix ave/time` file: the column names from its
-    last comment line and one row per output step."""
+    last comment line and one row per output step (a step not beyond the previous row's
+    supersedes the rows from it on, as in read_ave_chunk)."""
     names, rows = [], []
     for line in Path(path).read_text().splitlines():
         if line.startswith("#"):
             names = line[1:].split()
         elif line.strip():
-            rows.append([float(p) for p in line.split()])
+            row = [float(p) for p in line.split()]
+            while rows and rows[-1][0] >= row[0]:
+                rows.pop()
+            rows.append(row)
     if not rows:
         raise ValueError(f"no data rows in {path}")
     return names, np.array(rows)
 
 
 def read_ave_chunk(path):
-    """(steps, columns, data) of a `fix ave/chunk` file; data has shape
-    (outputs, chunks, columns) with the column names of its third comment line."""
+    """(steps, columns, data) of a `fix ave/chunk` file (or of `fix ave/time mode vector`);
+    data has shape (outputs, chunks, columns) with the column names of its third comment
+    line. A file appended to by a run continued from a restart (`append`) can repeat the
+    steps an interrupted run wrote after that restart: an output whose step is not beyond
+    the previous one supersedes every earlier output from its step on (the continued run's
+    outputs are the ones that belong to the trajectory)."""
     lines = Path(path).read_text().splitlines()
     comments = [l for l in lines if l.startswith("#")]
     if len(comments) < 3:
@@ -133,6 +141,9 @@ def read_ave_chunk(path):
         head = body[i].split()
         step, nchunk = int(head[0]), int(head[1])
         block = np.array([body[i + 1 + k].split() for k in range(nchunk)], dtype=float)
+        while steps and steps[-1] >= step:
+            steps.pop()
+            frames.pop()
         steps.append(step)
         frames.append(block)
         i += nchunk + 1

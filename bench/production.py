@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""Production throughput: simulated time units per wall-clock second (and per core-second)
+of the figure decks' step (examples/common/integrator.lmp: fix shardlow/rot + fix mvv/rot at
+the set's dt_production) for the shipped set's suspensions at phi = 0.1, 0.3, 0.5 and
+L = 10, 20, one build or several alternated. Every state is built once (the one builder,
+examples/common/suspension.lmp, then 200 production steps) and saved as a restart; each
+round runs one LAMMPS process per build (A B A B ...), which times every state from its
+restart; a build's ratio to the first build is taken between the same state of adjacent
+processes. Medians and quartiles over the rounds.
+
+  /usr/bin/python3 bench/production.py [BUILD ...] [--rounds 5] [--steps 2000] [--np 1]
+      [--phi 0.1 0.3 0.5] [--L 10 20] [--out DIR]
+
+A build is a directory with dpdrotplugin.so and env.sh (default: build/). --steps is the
+length at L = 10; larger boxes run steps (10/L)^3 so that every timing is about as long."""
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "python"))
+
+from dpdrot import Build, loop_times, run_deck  # noqa: E402
+from dpdrot.decks import PATHS, suspension  # noqa: E402
+from dpdrot.params import value  # noqa: E402
+
+INIT = REPO / "examples/common/suspension_init.lmp"
+INTEGRATOR = REPO / "examples/common/integrator.lmp"
+
+
+def state_name(phi, L):
+    return f"phi{phi:g}_L{L:g}"
+
+
+def build_states(build, states, out):
+    """The restart of every (phi, L), built once (kept between runs of the bench)."""
+    for phi, L in states:
+        restart = out / f"{state_name(phi, L)}.restart"
+        if restart.exists():
+            continue
+        text = suspension(L=L, phi=phi) + f"include {INTEGRATOR}\nrun 200\nwrite_restart {restart}\n"
+        run_deck(text, out / state_name(phi, L), variables=PATHS, build=build, timeout=3600)
+
+
+def timing_deck(states, out, steps):
+    """One process: every state from its restart, 50 untimed steps, then the timed run."""
+    lines = []
+    for phi, L in states:
+        lines += ["clear", f"include {INIT}",
+                  f"read_restart {out / (state_name(phi, L) + '.restart')}",
+                  "include ${potentials}/suspension.lmp", f"include {INTEGRATOR}",
+                  "thermo 0", "run 50", f"run {run_steps(steps, L)}"]
+    return "\n".join(lines) + "\n"
+
+
+def run_steps(steps, L):
+    return max(50, int(round(steps * (10.0 / L) ** 3)))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("builds", nargs="*", default=[str(REPO / "build")])
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--steps", type=int, default=2000, help="timed steps at L = 10")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    ap.add_argument("--phi", type=float, nargs="+", default=[0.1, 0.3, 0.5])
+    ap.add_argument("--L", type=float, nargs="+", default=[10.0, 20.0])
+    ap.add_argument("--out", default=str(REPO / "build/bench/production"))
+    args = ap.parse_args()
+    out = Path(args.out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    builds = [Build(Path(b).resolve()) for b in args.builds]
+    states = [(phi, L) for L in args.L for phi in args.phi]
+    build_states(builds[0], states, out)
+    dt = value("dt_production")
+    deck = timing_deck(states, out, args.steps)
+    # rate[b][r][s]: time units per wall-clock second
+    rate = np.zeros((len(builds), args.rounds, len(states)))
+    for r in range(args.rounds):
+        for b, build in enumerate(builds):
+            text = run_deck(deck, out / f"run-{b}-{r}", nprocs=args.np, variables=PATHS,
+                            build=build, timeout=3600).stdout
+            timed = loop_times(text)[1::2]
+            rate[b, r] = [run_steps(args.steps, L) * dt / t for (_, L), t in zip(states, timed)]
+    q = lambda x: f"{np.median(x):.3g} ({np.percentile(x, 25):.3g}, {np.percentile(x, 75):.3g})"
+    lines = [f"time units per wall-clock second, fix shardlow/rot + mvv/rot at dt {dt:g}, "
+             f"{args.np} rank(s), {args.rounds} rounds: median (quartiles); per core-second "
+             f"divide by {args.np}"]
+    rows = []
+    for s, (phi, L) in enumerate(states):
+        words = [f"  phi {phi:g} L {L:g}:"]
+        for b, build in enumerate(builds):
+            words.append(f"[{b}] {q(rate[b, :, s])}")
+            if b:
+                words.append(f"[{b}]/[0] {q(rate[b, :, s] / rate[0, :, s])}")
+            rows += [(phi, L, b, r, rate[b, r, s]) for r in range(args.rounds)]
+        lines.append(" ".join(words))
+    lines += [f"  [{b}] = {build.path}" for b, build in enumerate(builds)]
+    text = "\n".join(lines)
+    print(text)
+    (out / "summary.txt").write_text(text + "\n")
+    with open(out / "production.csv", "w") as f:
+        f.write("phi,L,build,round,time_units_per_s\n")
+        for row in rows:
+            f.write(",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in row) + "\n")
+
+
+if __name__ == "__main__":
+    main()
