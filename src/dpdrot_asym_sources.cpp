@@ -106,3 +106,17 @@ void AsymSources::add_peratom(double *a, int npair) const
     if (const double *fa = f->asymmetric_vatom())
       for (int i = 0; i < N * atom->nlocal; i++) a[i] += fa[i];
 }
+
+void AsymSources::sum_by_type(double *pair_part, double *fix_part) const
+{
+  const size_t n = static_cast<size_t>(DPDRotAsym::NTYPEROW) * (atom->ntypes + 1) * (atom->ntypes + 1);
+  std::fill_n(pair_part, n, 0.0);
+  std::fill_n(fix_part, n, 0.0);
+  for (auto p : pairs)
+    if (p->compute_flag)
+      if (const double *t = p->type_virial())
+        for (size_t k = 0; k < n; k++) pair_part[k] += t[k];
+  for (auto f : fixes)
+    if (const double *t = f->type_virial())
+      for (size_t k = 0; k < n; k++) fix_part[k] += t[k];
+}

@@ -37,6 +37,10 @@ class AsymSources : protected Pointers {
   // adds the per-atom A of the sources to rows of 3 values: the pair styles' rows < npair
   // (ghosts too with newton), the fixes' owned rows
   void add_peratom(double *a, int npair) const;
+  // this rank's virial per type pair (a BYTYPE request), the pair styles' and the fixes'
+  // tables summed into pair_part and fix_part, each NTYPEROW * (ntypes + 1)^2 values
+  void sum_by_type(double *pair_part, double *fix_part) const;
+  bool any_source() const { return !pairs.empty() || !fixes.empty(); }
 
  private:
   std::vector<PairDPDRot *> pairs;

@@ -12,6 +12,11 @@
    beside their virial, on the same steps, when a compute of this package asks for it
    (PairDPDRot::request_asymmetric_virial); computes pressure/rot and stress/rot/atom
    read it.
+
+   On request they also tally the whole nine-component virial per pair of atom types
+   (BYTYPE; compute pressure/rot/types): the stress carried by solvent-solvent,
+   colloid-solvent and colloid-colloid pairs separately, and within it the part of the
+   force normal to r_ij (the shear friction and its noise: the torque-carrying part).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_DPDROT_ASYM_VIRIAL_H
@@ -19,27 +24,49 @@
 
 namespace DPDRotAsym {
 
-constexpr int NASYM = 3;    // xy, xz, yz
+constexpr int NASYM = 3;       // xy, xz, yz
+constexpr int NVIRIAL = 9;     // xx yy zz xy xz yz yx zx zy, each sum r_a F_b
+constexpr int NTYPEROW = 2 * NVIRIAL;    // per type pair: the whole force, its noncentral part
 
-// what a compute asks of a pair style: the global A, and per atom too
-enum Request { NONE = 0, GLOBAL = 1, PERATOM = 2 };
+// what a compute asks of a pair style: the global A, per atom, the virial per type pair
+enum Request { NONE = 0, GLOBAL = 1, PERATOM = 2, BYTYPE = 4 };
 
 // Where one step's A goes: global (3 values) and per atom (rows of 3), each nullptr when
-// not tallied this step. Called once per pair as Pair::ev_tally_xyz: without newton_pair
-// a pair with a ghost counts half on this rank, and each atom gets half of A.
+// not tallied this step; by_type: the nine-component virial of the pairs of types
+// (ti <= tj) at rows of NTYPEROW, index ti * stride + tj (stride = ntypes + 1): that of the
+// force, then that of its part normal to r (F - (F.r) r / r^2). Called once
+// per pair as Pair::ev_tally_xyz: without newton_pair a pair with a ghost counts half on
+// this rank, and each atom gets half of A.
 struct Tally {
   double *global = nullptr;
   double *atom = nullptr;
+  double *by_type = nullptr;
+  const int *type = nullptr;
+  int stride = 0;
+
+  bool any() const { return global || atom || by_type; }
 
   void operator()(int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz,
                   double dx, double dy, double dz) const
   {
-    if (!global && !atom) return;
+    if (!any()) return;
     const double a[NASYM] = {dx * fy - dy * fx, dx * fz - dz * fx, dy * fz - dz * fy};
     const bool own_i = newton_pair || i < nlocal, own_j = newton_pair || j < nlocal;
-    if (global) {
-      const double share = newton_pair ? 1.0 : 0.5 * (own_i + own_j);
+    const double share = newton_pair ? 1.0 : 0.5 * (own_i + own_j);
+    if (global)
       for (int k = 0; k < NASYM; k++) global[k] += share * a[k];
+    if (by_type) {
+      const int ti = type[i] < type[j] ? type[i] : type[j];
+      const int tj = type[i] < type[j] ? type[j] : type[i];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double along = rsq > 0.0 ? (fx * dx + fy * dy + fz * dz) / rsq : 0.0;
+      const double nx = fx - along * dx, ny = fy - along * dy, nz = fz - along * dz;
+      const double w[NTYPEROW] = {dx * fx, dy * fy, dz * fz, dx * fy, dx * fz, dy * fz,
+                                  dy * fx, dz * fx, dz * fy,
+                                  dx * nx, dy * ny, dz * nz, dx * ny, dx * nz, dy * nz,
+                                  dy * nx, dz * nx, dz * ny};
+      double *row = by_type + NTYPEROW * (ti * stride + tj);
+      for (int k = 0; k < NTYPEROW; k++) row[k] += share * w[k];
     }
     if (atom) {
       for (int k = 0; k < NASYM; k++) {

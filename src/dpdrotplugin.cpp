@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "compute_pressure_rot.h"
+#include "compute_pressure_rot_types.h"
 #include "compute_stress_rot_atom.h"
 #include "fix_mvv_rot.h"
 #include "fix_shardlow_rot.h"
@@ -67,6 +68,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "compute", "pressure/rot",
                  "full (asymmetric) pressure tensor of noncentral forces (DPD-ROT)",
                  (void *) &make_compute<ComputePressureRot>);
+  register_style(reg, lmp, handle, "compute", "pressure/rot/types",
+                 "virial stress of dpd/rot and shardlow/rot per type pair (DPD-ROT)",
+                 (void *) &make_compute<ComputePressureRotTypes>);
   register_style(reg, lmp, handle, "compute", "stress/rot/atom",
                  "full (asymmetric) per-atom stress of noncentral forces (DPD-ROT)",
                  (void *) &make_compute<ComputeStressRotAtom>);

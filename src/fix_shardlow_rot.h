@@ -45,6 +45,9 @@ class FixShardlowRot : public Fix {
   // owner within the step.
   const double *asymmetric_virial() const { return asym_virial; }
   const double *asymmetric_vatom() const { return asym.atom; }
+  // this rank's virial per type pair of the step's impulses (DPDRotAsym::BYTYPE request:
+  // rows of NTYPEROW, see DPDRotAsym::Tally), on the steps of the global virial
+  const double *type_virial() const { return type_vir.empty() ? nullptr : type_vir.data(); }
 
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -172,6 +175,7 @@ class FixShardlowRot : public Fix {
   PairDPDRot *pair;               // the pair style (init): the request for A
   double asym_virial[DPDRotAsym::NASYM];
   std::vector<double> asym_vatom;
+  std::vector<double> type_vir;    // (ntypes + 1)^2 rows of NTYPEROW
   DPDRotAsym::Tally asym;         // this step's targets of A (nullptr: not tallied)
   bool reverse_virial;            // the reverse comm carries per-atom virials, not kicks
   void virial_setup();

@@ -87,6 +87,9 @@ class PairDPDRot : public Pair {
   // atoms, ghosts too with newton_pair); valid on the steps they were tallied
   const double *asymmetric_virial() const { return asym_virial; }
   const double *asymmetric_vatom() const { return asym_vatom.empty() ? nullptr : asym_vatom.data(); }
+  // this rank's virial per type pair (DPDRotAsym::BYTYPE request; rows of NTYPEROW, see
+  // DPDRotAsym::Tally), valid on the steps the global virial was tallied
+  const double *type_virial() const { return type_vir.empty() ? nullptr : type_vir.data(); }
 
  protected:
   double temperature, cut_global;    // T in temperature units: kT = boltz T
@@ -110,6 +113,7 @@ class PairDPDRot : public Pair {
   double asym_virial[DPDRotAsym::NASYM] = {0.0, 0.0, 0.0};
   // per atom; the /omp style keeps one block of nall rows per thread, as Pair::vatom
   std::vector<double> asym_vatom;
+  std::vector<double> type_vir;    // (ntypes + 1)^2 rows of NTYPEROW
   // zero A where this step tallies it, as ev_init zeroes the virial (after ev_init)
   DPDRotAsym::Tally asym_setup(int nthreads);
 

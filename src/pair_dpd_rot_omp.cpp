@@ -31,15 +31,18 @@ void PairDPDRotOMP::compute(int eflag, int vflag)
   const int newton_pair = force->newton_pair;
   const int nthreads = comm->nthreads;
   // the antisymmetric virial: per thread (global: a slot each; per atom: a block of nall
-  // rows each, as Pair::vatom), summed in thread order
+  // rows each, as Pair::vatom; per type pair: a table each), summed in thread order
   constexpr int SLOT = 8;
   const DPDRotAsym::Tally asym = asym_setup(nthreads);
   if (asym.global) asym_thr.assign(SLOT * nthreads, 0.0);
+  const size_t table = asym.by_type ? type_vir.size() : 0;
+  if (table) type_thr.assign(table * nthreads, 0.0);
   compute_threaded(this, eflag, vflag, atom, list, nthreads,
                    [&](int ifrom, int ito, ThrData *thr) {
     const int tid = thr->get_tid();
-    DPDRotAsym::Tally asym_mine;
-    if (asym.global) asym_mine.global = &asym_thr[SLOT * tid];
+    DPDRotAsym::Tally asym_mine = asym;
+    asym_mine.global = asym.global ? &asym_thr[SLOT * tid] : nullptr;
+    asym_mine.by_type = table ? &type_thr[table * tid] : nullptr;
     if (asym.atom) asym_mine.atom = asym.atom + static_cast<size_t>(DPDRotAsym::NASYM) * tid * nall;
     auto tally = [&](int i, int j, double evdwl, double fx, double fy, double fz, double dx,
                      double dy, double dz) {
@@ -52,6 +55,8 @@ void PairDPDRotOMP::compute(int eflag, int vflag)
   if (asym.global)
     for (int t = 0; t < nthreads; t++)
       for (int k = 0; k < DPDRotAsym::NASYM; k++) asym.global[k] += asym_thr[SLOT * t + k];
+  for (int t = 0; t < (table ? nthreads : 0); t++)
+    for (size_t k = 0; k < table; k++) asym.by_type[k] += type_thr[table * t + k];
   check_finite_forces();
 }
 
@@ -61,6 +66,6 @@ double PairDPDRotOMP::memory_usage()
 {
   double bytes = memory_usage_thr();
   bytes += PairDPDRot::memory_usage();
-  bytes += static_cast<double>(asym_thr.capacity()) * sizeof(double);
+  bytes += static_cast<double>(asym_thr.capacity() + type_thr.capacity()) * sizeof(double);
   return bytes;
 }

@@ -28,6 +28,7 @@ class PairDPDRotOMP : public PairDPDRot, public DPDRotThrOMP {
 
  private:
   std::vector<double> asym_thr;    // each thread's A, a cache line apart
+  std::vector<double> type_thr;    // each thread's virial per type pair
 };
 
 }    // namespace LAMMPS_NS

@@ -27,18 +27,22 @@ TRANSPOSED = {3: 6, 4: 7, 5: 8}
 AXIS_SIGN = {3: (2, 1.0), 4: (1, -1.0), 5: (0, 1.0)}
 
 
-@pytest.fixture(scope="module")
-def spun_data(build, tmp_path_factory):
-    """3 colloids in 616 solvent particles (L = 6), spins drawn at random (rms 3 per
+def write_spun(path, **builder):
+    """A suspension of the builder (L = 6) with its spins drawn at random (rms 3 per
     component), written once on one rank so that every variant starts identically."""
-    path = tmp_path_factory.mktemp("asym")
-    run_deck(suspension(L=6, ncol=3, warmup=500) + """variable wx atom normal(0,3,11)
+    run_deck(suspension(L=6, warmup=500, **builder) + """variable wx atom normal(0,3,11)
 variable wy atom normal(0,3,12)
 variable wz atom normal(0,3,13)
 set group all omega v_wx v_wy v_wz
 write_data spun.data nocoeff
 """, path)
     return path / "spun.data"
+
+
+@pytest.fixture(scope="module")
+def spun_data(build, tmp_path_factory):
+    """3 colloids in 616 solvent particles (L = 6), spins at random."""
+    return write_spun(tmp_path_factory.mktemp("asym"), ncol=3)
 
 
 def identity_deck(data, integrator, prefix="", pairs=""):
@@ -57,6 +61,7 @@ include {SHIPPED_SET}
 compute pr all pressure/rot NULL virial
 compute sa all stress/atom NULL virial
 compute sr all stress/rot/atom NULL virial
+compute pt all pressure/rot/types
 compute tq all property/atom tqx tqy tqz
 compute w all property/atom omegax omegay omegaz
 variable lx atom {INERTIA_FACTOR}*mass*radius^2*c_w[1]
@@ -138,7 +143,8 @@ def test_exact_identities_omp_and_hybrid(build, tmp_path, spun_data, variant):
 
 @pytest.mark.parametrize("integrator", ["mvv/rot", "shardlow/rot"])
 def test_trajectory_unchanged_by_the_request(build, tmp_path, spun_data, integrator):
-    # the trajectory with both computes (A tallied every step, per atom too) is the one
+    # the trajectory with the computes (A tallied every step, per atom and per type pair
+    # too) is the one
     # without (virial every step there too: the default thermo prints the pressure)
     deck = identity_deck(spun_data, integrator)
     plain = "\n".join(l for l in deck.splitlines() if not l.startswith(("compute", "variable",
@@ -235,3 +241,85 @@ run {round(40 / dt)}
     assert abs(eta_yx - eta_rpf) < 3 * se, (eta_yx, eta_rpf, se)
     # and the stored component is far from it: the test sees the difference
     assert eta_yx - eta_xy > 10 * np.hypot(eta_yx_se, eta_xy_se)
+
+
+@pytest.fixture(scope="module")
+def dense_data(build, tmp_path_factory):
+    """phi = 0.35 in L = 6 (13 colloids): every type pair within range, spins at random."""
+    return write_spun(tmp_path_factory.mktemp("dense"), phi=0.35)
+
+
+TYPE_VARIANTS = [("mvv/rot", 1, ""), ("shardlow/rot", 1, ""), ("shardlow/rot", 2, ""),
+                 ("mvv/rot", 1, "omp"), ("mvv/rot", 1, "newton off"),
+                 ("shardlow/rot", 1, "no cs shear"), ("mvv/rot", 1, "no cs shear")]
+
+
+@pytest.mark.parametrize("integrator,nprocs,variant", TYPE_VARIANTS,
+                         ids=[f"{i.split('/')[0]}-{n}rank{'-' + v.replace(' ', '_') if v else ''}"
+                              for i, n, v in TYPE_VARIANTS])
+def test_type_pair_virial_sums_to_the_parts(build, tmp_path, dense_data, integrator, nprocs,
+                                             variant):
+    """compute pressure/rot/types: its rows (11, 12, 22) summed give compute pressure/rot
+    NULL pair (columns 1-9) and NULL fix (10-18); the per-atom stress summed over each
+    type gives its own pairs plus half of the mixed ones (an independent split). The
+    noncentral parts (19-36) carry the whole antisymmetric virial, vanish for the
+    conservative forces and for gammaS = 0, and not otherwise."""
+    fixes = ("fix s all shardlow/rot\nfix 1 all mvv/rot\n" if integrator == "shardlow/rot"
+             else "fix 1 all mvv/rot\n")
+    cols = " ".join(f"c_pt[{r}][{k}]" for r in (1, 2, 3) for k in range(1, 37))
+    parts = " ".join(f"c_{c}[{k}]" for c in ("pp", "pf") for k in range(1, 10))
+    atom_sums = " ".join(f"c_s{t}[{k}]" for t in ("sol", "col") for k in range(1, 10))
+    deck = f"""{'newton off' if variant == 'newton off' else ''}
+include {REPO}/examples/common/suspension_init.lmp
+read_data {dense_data}
+include {SHIPPED_SET}
+{'pair_coeff 1 2 350 500 0 0.25 1.33 exp 3' if variant == 'no cs shear' else ''}
+group sol type 1
+group col type 2
+{fixes}compute pp all pressure/rot NULL pair
+compute pf all pressure/rot NULL fix
+compute pt all pressure/rot/types
+compute sr all stress/rot/atom NULL virial
+compute ssol sol reduce sum c_sr[*]
+compute scol col reduce sum c_sr[*]
+thermo_style custom step vol {cols} {parts} {atom_sums}
+thermo_modify format float %.17g norm no
+thermo 1
+timestep {DT}
+run {STEPS}
+"""
+    args = ["-sf", "omp", "-pk", "omp", "2"] if variant == "omp" else []
+    th = parse_thermo(run_deck(deck, tmp_path, nprocs=nprocs, args=args).stdout)[-1]
+    V = th["Volume"][:, None]
+    row = {r: np.stack([th[f"c_pt[{r}][{k}]"] for k in range(1, 37)], axis=1) for r in (1, 2, 3)}
+    pair = np.stack([th[f"c_pp[{k}]"] for k in range(1, 10)], axis=1)
+    fix = np.stack([th[f"c_pf[{k}]"] for k in range(1, 10)], axis=1)
+    total = row[1] + row[2] + row[3]
+    scale = np.abs(pair).max() + np.abs(fix).max()
+    assert np.abs(total[:, :9] - pair).max() < 1e-12 * scale
+    assert np.abs(total[:, 9:18] - fix).max() < 1e-12 * scale
+    shardlow = integrator == "shardlow/rot"
+    for r in (1, 2, 3):
+        whole, normal = row[r][:, :18], row[r][:, 18:]
+        # every type pair carries stress here (the test can fail), the fix only with shardlow
+        assert np.abs(whole[:, :9]).max() > 1e-6 * scale, r
+        assert (np.abs(whole[:, 9:]).max() > 1e-6 * scale) == shardlow
+        # a central force has a symmetric virial: the antisymmetric part is all noncentral
+        for source in (0, 9):       # the pair style's columns, the fix's
+            def anti(block):
+                return block[:, source + 3:source + 6] - block[:, source + 6:source + 9]
+            assert np.abs(anti(whole) - anti(normal)).max() < 1e-10 * scale, (r, source)
+        # conservative forces are central (pair columns under shardlow); gammaS = 0 leaves
+        # no noncentral force between its types
+        sheared = not (variant == "no cs shear" and r == 2)
+        if shardlow:
+            assert np.abs(normal[:, :9]).max() < 1e-12 * scale, r
+            assert (np.abs(normal[:, 9:]).max() > 1e-6 * scale) == sheared, r
+        else:
+            assert (np.abs(normal[:, :9]).max() > 1e-6 * scale) == sheared, r
+    # the per-atom sums: -(sum over type-1 atoms) / V = ss + cs / 2, type 2: cc + cs / 2
+    per = {r: row[r][:, :9] + row[r][:, 9:18] for r in (1, 2, 3)}
+    sol = -np.stack([th[f"c_ssol[{k}]"] for k in range(1, 10)], axis=1) / V
+    col = -np.stack([th[f"c_scol[{k}]"] for k in range(1, 10)], axis=1) / V
+    assert np.abs(sol - (per[1] + per[2] / 2)).max() < 1e-10 * scale, (sol, per[1] + per[2] / 2)
+    assert np.abs(col - (per[3] + per[2] / 2)).max() < 1e-10 * scale

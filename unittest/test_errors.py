@@ -198,6 +198,14 @@ CASES = [
      "Unknown compute stress/rot/atom keyword: spin"),
     ("stress_rot_atom_no_group", ROT_OK + "compute s nosuch stress/rot/atom NULL\n",
      "Could not find compute stress/rot/atom group ID nosuch"),
+    # --- compute pressure/rot/types
+    ("pressure_rot_types_argument", ROT_OK + "compute t all pressure/rot/types ke\n",
+     "Compute pressure/rot/types takes no arguments after its style, got ke"),
+    ("pressure_rot_types_not_group_all", ROT_OK + "group one type 1\n"
+     "compute t one pressure/rot/types\n", "Compute pressure/rot/types must use group all, not one"),
+    ("pressure_rot_types_without_dpd_rot", SPHERE + EXP + EXP_COEFF
+     + "compute t all pressure/rot/types\nthermo_style custom step c_t[1][1]\nrun 0\n",
+     "Compute pressure/rot/types needs pair style dpd/rot"),
 ]
 
 

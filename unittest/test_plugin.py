@@ -5,7 +5,8 @@ from dpdrot import run_deck
 STYLES = ["pair style plugin dpd/rot", "pair style plugin dpd/rot/omp",
           "pair style plugin exp/colloid", "pair style plugin exp/colloid/omp",
           "fix style plugin mvv/rot", "fix style plugin shardlow/rot",
-          "compute style plugin pressure/rot", "compute style plugin stress/rot/atom"]
+          "compute style plugin pressure/rot", "compute style plugin pressure/rot/types",
+          "compute style plugin stress/rot/atom"]
 
 
 def test_plugin_load_and_list(build, tmp_path):

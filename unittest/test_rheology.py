@@ -176,3 +176,34 @@ def test_poiseuille_local_rheology_recovers_a_master_curve():
     assert np.max(np.abs(out["eta_r_shifted"] / ref - 1)) < 0.02
     # the shift is not a no-op here: phi spans 0.22-0.32, a_phi 0.9-1.6
     assert np.ptp(out["a_phi"]) > 0.3
+
+
+def test_green_kubo_viscosity_of_known_correlations():
+    """Nine pressure components from independent AR(1) series (variance 1, correlation time
+    tau = 20 samples of dt = 0.01, so int <X(0)X(t)> dt = tau dt - dt/2 + O(dt^2)): the off-
+    diagonal pairs equal (p_ab = p_ba), the diagonal three independent. The traceless
+    symmetric sum is then 3 x 2 + 3 x 2/3 = 8 integrals: eta = V 8 I / (10 kT), recovered
+    within 3 SE; the SE matches the scatter over 40 series (within 35 %)."""
+    from scipy.signal import lfilter
+    from dpdrot.rheology import green_kubo_viscosity
+    rng = np.random.default_rng(5)
+
+    def series(n):                  # AR(1) of unit variance, started stationary
+        noise = rng.normal(size=(n, 3)) * math.sqrt(1 - rho**2)
+        noise[0] = rng.normal(size=3)
+        return lfilter([1.0], [1.0, -rho], noise, axis=0)
+
+    dt, tau, volume = 0.01, 20, 50.0
+    rho = math.exp(-1 / tau)
+    integral = dt * (1 + rho) / (1 - rho) / 2       # the AR(1) sum, trapezoid at lag 0
+    exact = volume * 8 * integral / (10 * KT)
+    values, errors = [], []
+    for _ in range(40):
+        diag, off = series(20000), series(20000)
+        p = np.concatenate([diag, off, off], axis=1)
+        eta, lags, running = green_kubo_viscosity(p, volume, dt, window=2.0)
+        values.append(eta.mean)
+        errors.append(eta.sem)
+        assert np.isclose(running[-1], eta.mean, rtol=0.2)
+    assert abs(np.mean(values) - exact) < 3 * np.std(values) / math.sqrt(40)
+    assert 0.65 < np.mean(errors) / np.std(values) < 1.35, (np.mean(errors), np.std(values))

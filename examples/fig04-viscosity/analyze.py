@@ -2,8 +2,17 @@
 """Figure 4: zero-shear relative viscosity against phi/phi_m (phi_m = 0.65) for the
 rotational (calibrated) and the standard (gammaS = 0) series, against Batchelor, Eilers,
 Krieger-Dougherty and Bicerano. eta = -<p_yx>/gdot (the x-momentum flux across planes of
-constant y, compute pressure/rot) from the Lees-Edwards runs, block standard errors; eta_r = eta / eta(solvent, same integrator and step). Writes fig04.png and
-fig04.csv and prints each point's deviation from Bicerano."""
+constant y, compute pressure/rot) from the Lees-Edwards runs, block standard errors; eta_r =
+eta / eta(solvent, same integrator and step). Writes fig04.png and fig04.csv and prints each
+point's deviation from Bicerano, each case's steady state (stress drift, the velocity
+profile's linearity, the end state's Q6 and strings), and where a run has them:
+  - five or more Pe at one (series, phi): a Cross fit, eta0_r with its error and the
+    plateau test (fig04_flow_curves.csv and .png);
+  - the stress decomposition by type pair and part (fig04_decomposition.csv);
+  - every-step stresses at rest (Pe 0): the Green-Kubo viscosity (fig04_green_kubo.csv,
+    .png), against the Lees-Edwards values.
+main(..., zero_shear_dir=DIR) adds the zero-shear results of DIR's fig04_flow_curves.csv to
+fig04.png."""
 
 import sys
 from pathlib import Path
@@ -11,10 +20,12 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from dpdrot import ratio_error  # noqa: E402
+from dpdrot import ratio_error, read_csv  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
-from dpdrot.params import R_COLLOID, R_HYDRO, R_HYDRO_SE  # noqa: E402
-from dpdrot.rheology import EMPIRICAL, PHI_M, bicerano, lees_edwards_cases  # noqa: E402
+from dpdrot.params import ETA_S, R_COLLOID, R_HYDRO, R_HYDRO_SE  # noqa: E402
+from dpdrot.rheology import (EMPIRICAL, PHI_M, bicerano, case_file, cross_fit,  # noqa: E402
+                             end_state, green_kubo_viscosity, lees_edwards_cases,
+                             shear_profile, steady_state_drift, stress_parts)
 
 LABELS = {"rot": "DPD-ROT (rotation, calibrated set)", "std": "standard DPD (gammaS = 0)",
           "frozen": "colloid spins frozen (gammaS kept)",
@@ -25,7 +36,177 @@ MARKERS = {"rot": "o", "std": "s", "frozen": "^", "colloid-std": "D"}
 SOLVENT_SERIES = {"frozen": "rot", "colloid-std": "rot"}
 
 
-def main(run_dir=".", mode="quick"):
+def steady_state(fig, c, eta_s):
+    """A case's steady state, printed and stored in c: the drift of eta_r between its first
+    and last quarters, the velocity profile against the imposed line (its slope over the
+    imposed, Hotelling's p of linearity, and the shear rate next to the periodic boundary
+    over the core's: shear banding), and the end state's Q6 over random and the fractions
+    of colloids in x- and z-strings."""
+    c["drift"], c["drift_se"] = steady_state_drift(c["eta_series"] / eta_s)
+    text = f"drift of eta_r (last - first quarter) {c['drift']:+.3f} +- {c['drift_se']:.3f}"
+    band = shear_profile(c)
+    c["rate"], c["rate_se"], c["p_linear"], c["band_core"], c["band_core_se"] = (
+        (band.rate + (band.p_linear,) + band.ratio) if band else (np.nan,) * 5)
+    if band:
+        text += (f"; profile: slope {c['rate']:.3f} +- {c['rate_se']:.3f}, p(linear) "
+                 f"{c['p_linear']:.2g}, band / core {c['band_core']:.2f} +- {c['band_core_se']:.2f}")
+    end = end_state(c) if c["nc"] else None
+    c["strings_x"], c["strings_z"], c["q6"] = end if end else (np.nan,) * 3
+    if end:
+        text += f"; end state: Q6 / random {c['q6']:.2f}, strings x {end[0]:.2f}, z {end[1]:.2f}"
+    fig.say("  " + text)
+
+
+def decomposition(fig, rows):
+    """The shear stress by type pair and part (cases run with -var decompose yes), in units
+    of each case's solvent viscosity: each part's contribution to eta_r."""
+    table = []
+    for c in rows:
+        parts = stress_parts(c)
+        if parts is None:
+            continue
+        eta_s = c["eta_ref"]
+        fig.say(f"decomposition {c['series']} phi {c['phi']:.3f} Pe {c['Pe']:g} "
+                f"(contributions to eta_r = {c['eta_r']:.3f}, solvent eta_s {eta_s:.3f}):")
+        total = 0.0
+        for (pairs, part), st in parts.items():
+            total += st.mean
+            fig.say(f"  {pairs:2s} {part:26s} {st.mean / eta_s:+8.3f} +- {st.sem / eta_s:.3f}"
+                    f"  ({100 * st.mean / c['eta']:+.1f} % of eta)")
+            table.append((c["series"], c["phi"], c["Pe"], pairs, part, st.mean / eta_s,
+                          st.sem / eta_s, st.mean / c["eta"]))
+        fig.say(f"  sum {total / eta_s:.3f} (eta_r {c['eta_r']:.3f})")
+    if table:
+        columns = ["series", "phi", "Pe", "pairs", "part", "eta_r_part", "eta_r_part_se",
+                   "fraction_of_eta"]
+        with open(fig.run / "fig04_decomposition.csv", "w") as out:
+            out.write(",".join(columns) + "\n")
+            for r in table:
+                out.write(f"{r[0]},{r[1]:.5f},{r[2]:g},{r[3]},{r[4]},{r[5]:.5g},{r[6]:.3g},"
+                          f"{r[7]:.4f}\n")
+    return table
+
+
+def zero_shear(run, rows):
+    """Cross fits of every (series, phi) with five or more Pe: eta0_r with its error, and
+    whether the two lowest Pe agree (the plateau reached). fig04_flow_curves.csv and .png;
+    returns the fits."""
+    groups = {}
+    for c in rows:
+        groups.setdefault((c["series"], round(c["phi"], 2)), []).append(c)
+    fits = []
+    for (series, phi), pts in sorted(groups.items()):
+        pts = sorted(pts, key=lambda c: c["Pe"])
+        if len({c["Pe"] for c in pts}) < 5:
+            continue
+        pe, eta, se = (np.array([c[k] for c in pts]) for k in ("Pe", "eta_r", "eta_r_se"))
+        params, errors = cross_fit(pe, eta, se)
+        low = (eta[0] - eta[1]) / np.hypot(se[0], se[1])
+        fits.append(dict(series=series, phi=phi, pts=pts, eta0=params[0], eta0_se=errors[0],
+                         eta_inf=params[1], pe_c=params[2], m=params[3], low_diff_se=low,
+                         plateau=abs(low) < 2, lowest=pts[0],
+                         bicerano=float(bicerano(np.mean([c["phi"] for c in pts])))))
+    if not fits:
+        return fits
+    fig = Figure(run, "fig04_flow_curves", "Figure 4 zero shear: eta_r against Pe, Cross fits")
+    ax = fig.axes(figsize=(5.5, 4.2))
+    for f in fits:
+        x = np.array([c["Pe"] for c in f["pts"]])
+        line = ax.errorbar(x, [c["eta_r"] for c in f["pts"]],
+                           yerr=[c["eta_r_se"] for c in f["pts"]], fmt="o", ms=4, capsize=2,
+                           label=f"{f['series']} phi {f['phi']:g}")
+        grid = np.geomspace(x.min() / 4, x.max(), 100)
+        law = f["eta_inf"] + (f["eta0"] - f["eta_inf"]) / (1 + (grid / f["pe_c"]) ** f["m"])
+        ax.plot(grid, law, "-", color=line[0].get_color(), lw=1)
+        ax.axhline(f["bicerano"], color=line[0].get_color(), ls=":", lw=1)
+        fig.say(f"{f['series']} phi {f['phi']:g}: eta0_r = {f['eta0']:.3f} +- {f['eta0_se']:.3f} "
+                f"(Cross: eta_inf {f['eta_inf']:.3f}, Pe_c {f['pe_c']:.3g}, m {f['m']:.2f}); "
+                f"Bicerano {f['bicerano']:.3f} ({100 * (f['eta0'] / f['bicerano'] - 1):+.1f} %, "
+                f"{(f['eta0'] - f['bicerano']) / f['eta0_se']:+.1f} SE); lowest two Pe differ "
+                f"by {f['low_diff_se']:+.1f} SE: "
+                + ("plateau reached" if f["plateau"] else
+                   f"plateau NOT reached (eta0_r extrapolated; at least the Pe {f['lowest']['Pe']:g} "
+                   f"value {f['lowest']['eta_r']:.3f} +- {f['lowest']['eta_r_se']:.3f})"))
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("Pe")
+    ax.set_ylabel("eta_r")
+    ax.set_title("Flow curves, Cross fits (dotted: Bicerano's zero shear)", fontsize=9)
+    ax.legend(fontsize=7)
+    columns = ["series", "phi", "eta0_r", "eta0_r_se", "eta_inf", "Pe_c", "m",
+               "lowest_two_diff_se", "plateau", "bicerano", "n_points", "lowest_Pe",
+               "lowest_Pe_eta_r", "lowest_Pe_eta_r_se"]
+    fig.save(columns, [(f["series"], f["phi"], f["eta0"], f["eta0_se"], f["eta_inf"], f["pe_c"],
+                        f["m"], f["low_diff_se"], int(f["plateau"]), f["bicerano"],
+                        len(f["pts"]), f["lowest"]["Pe"], f["lowest"]["eta_r"],
+                        f["lowest"]["eta_r_se"]) for f in fits],
+             fmt=["s", "g", ".5g", ".3g", ".4g", ".4g", ".3g", ".2f", "d", ".5g", "d", "g",
+                  ".5g", ".3g"])
+    return fits
+
+
+# Green-Kubo windows (time units): past the decay of the solvent's stress correlation, and
+# for the suspension past the colloids' structural relaxation (R^2 / D0 = 64)
+GK_WINDOWS = {0.0: (1, 2, 5), 0.3: (5, 20, 50)}
+
+
+def green_kubo_main(run_dir=".", le_dir=None):
+    """The Green-Kubo viscosity of every case at rest (Pe 0, -var every_step yes) in
+    run_dir/cases.txt, at the windows of GK_WINDOWS: the solvent against the set's eta_s,
+    the suspensions as eta_r = eta_GK / eta_s against the Lees-Edwards eta_r of the same
+    series and phi in le_dir/fig04.csv when given. Writes fig04_green_kubo.png and .csv."""
+    run = Path(run_dir)
+    fig = Figure(run, "fig04_green_kubo", "Figure 4 check: Green-Kubo viscosity at rest")
+    le = read_csv(Path(le_dir) / "fig04.csv") if le_dir and (Path(le_dir) / "fig04.csv").exists() else None
+    results, curves = [], []
+    for line in (run / "cases.txt").read_text().splitlines():
+        series, phi, phi_actual, Pe, gdot, dt, L, nc, name = line.split()
+        steps = case_file({"path": run / name}, "steps")
+        p = np.loadtxt(steps, comments="#")[:, 1:10]
+        windows = GK_WINDOWS[round(float(phi), 1)]
+        for w in windows:
+            eta, lags, running = green_kubo_viscosity(p, float(L) ** 3, float(dt), w)
+            results.append(dict(series=series, phi=float(phi_actual), phi_nominal=float(phi),
+                                window=w, eta=eta, time=p.shape[0] * float(dt)))
+        curves.append((series, float(phi), lags, running))
+    rows = []
+    for r in results:
+        text = (f"{r['series']} phi {r['phi']:.3f}, window {r['window']:g} ({r['time']:.0f} time "
+                f"units, {r['eta'].nblocks} blocks): eta_GK = {r['eta'].mean:.3f} +- "
+                f"{r['eta'].sem:.3f}")
+        eta_r = eta_r_se = np.nan
+        if r["phi_nominal"] == 0:
+            text += f"; Lees-Edwards/RPF eta_s {ETA_S:.3f} ({(r['eta'].mean - ETA_S) / r['eta'].sem:+.1f} SE)"
+        else:
+            # relative to the set's eta_s (reverse Poiseuille, 0.4 %), which the solvent's
+            # Green-Kubo value above checks within its own, larger error
+            eta_r, eta_r_se = r["eta"].mean / ETA_S, r["eta"].sem / ETA_S
+            text += f"; eta_r = eta_GK / eta_s = {eta_r:.3f} +- {eta_r_se:.3f}"
+            if le is not None:
+                match = [k for k, (s_, ph) in enumerate(zip(le["series"], le["phi"]))
+                         if s_ == r["series"] and abs(float(ph) - r["phi"]) < 0.01]
+                for k in match:
+                    d = eta_r - float(le["eta_r"][k])
+                    dse = np.hypot(eta_r_se, float(le["eta_r_se"][k]))
+                    text += (f"; Lees-Edwards at Pe {float(le['Pe'][k]):g}: {float(le['eta_r'][k]):.3f} "
+                             f"+- {float(le['eta_r_se'][k]):.3f} (difference {d / dse:+.1f} SE)")
+        fig.say(text)
+        rows.append((r["series"], r["phi"], r["window"], r["time"], r["eta"].mean, r["eta"].sem,
+                     r["eta"].nblocks, eta_r, eta_r_se))
+    ax = fig.axes(figsize=(5, 4))
+    for series, phi, lags, running in curves:
+        ax.plot(lags, running, label=f"{series} phi {phi:g}")
+    ax.axhline(ETA_S, color="k", ls=":", lw=1, label="eta_s (RPF)")
+    ax.set_xscale("log")
+    ax.set_xlabel("window t (time units)")
+    ax.set_ylabel("V/(10 kT) int_0^t <P(0):P(t)> dt")
+    ax.legend(fontsize=7)
+    fig.save(["series", "phi", "window", "time_units", "eta", "eta_se", "nblocks", "eta_r",
+              "eta_r_se"], rows, fmt=["s", ".5f", "g", ".0f", ".5g", ".3g", "d", ".5g", ".3g"])
+    return rows
+
+
+def main(run_dir=".", mode="quick", zero_shear_dir=None):
     run = Path(run_dir)
     cases = lees_edwards_cases(run)
     solvent = [c for c in cases if c["nc"] == 0]
@@ -66,6 +247,8 @@ def main(run_dir=".", mode="quick"):
               ("" if c["asym"] is None else
                f"; (p_xy - p_yx)/gdot = {c['asym'].mean / c['gdot']:.3f} +- "
                f"{c['asym'].sem / c['gdot']:.3f}"))
+        c["eta_ref"] = ref_sol["eta"]
+        steady_state(fig, c, ref_sol["eta"])
         rows.append(c)
 
     ax = fig.axes(figsize=(5.5, 4.2))
@@ -85,26 +268,50 @@ def main(run_dir=".", mode="quick"):
             if pts:
                 ax.errorbar([c["phi"] / PHI_M for c in pts], [c["eta_r"] for c in pts],
                             yerr=[c["eta_r_se"] for c in pts], ms=5, capsize=2, **style)
+    if zero_shear_dir and (Path(zero_shear_dir) / "fig04_flow_curves.csv").exists():
+        # eta0_r where the flow curve reaches its plateau, else the lowest Pe's value as a
+        # lower bound
+        fits = read_csv(Path(zero_shear_dir) / "fig04_flow_curves.csv")
+        phi = np.asarray(fits["phi"], dtype=float) / PHI_M
+        plateau = np.asarray(fits["plateau"], dtype=float) == 1
+        for sel, x, y, e, style in (
+                (plateau, phi, fits["eta0_r"], fits["eta0_r_se"],
+                 dict(fmt="*", ms=10, label="rot: eta0_r, Cross fit (plateau reached)")),
+                (~plateau, phi, fits["lowest_Pe_eta_r"], fits["lowest_Pe_eta_r_se"],
+                 dict(fmt="^", ms=7, mfc="none", label="rot: lower bound (Pe 0.25; no plateau)"))):
+            if sel.any():
+                ax.errorbar(x[sel], np.asarray(y, dtype=float)[sel],
+                            yerr=np.asarray(e, dtype=float)[sel], capsize=2, color="k", **style)
     ax.set_xlabel("phi / phi_m")
-    ax.set_ylabel("zero-shear relative viscosity")
+    ax.set_ylabel("relative viscosity (at the Pe of fig04.csv)")
     ax.set_title(f"Relative viscosity (cf. paper Fig. 4), L = {sol['L']:g}, {mode}")
     ax.legend(fontsize=7)
     columns = ["series", "phi", "phi_over_phim", "Pe", "shear_rate", "dt", "L", "time_units",
                "eta", "eta_se", "eta_r", "eta_r_se", "bicerano", "deviation", "main",
-               "phi_hydro", "phi_hydro_se"]
+               "phi_hydro", "phi_hydro_se", "drift", "drift_se", "profile_slope",
+               "profile_slope_se", "p_linear", "band_core", "band_core_se", "q6_over_random",
+               "strings_x"]
     table = [(c["series"], 0, 0, c["Pe"], c["gdot"], c["dt"], c["L"], c["time"], c["eta"],
-              c["eta_se"], 1, 0, 1, 0, 1, 0, 0) for c in solvent]
+              c["eta_se"], 1, 0, 1, 0, 1, 0, 0) + (np.nan,) * 9 for c in solvent]
     table += [(c["series"], c["phi"], c["phi"] / PHI_M, c["Pe"], c["gdot"], c["dt"], c["L"],
                c["time"], c["eta"], c["eta_se"], c["eta_r"], c["eta_r_se"], c["bicerano"],
-               c["dev"], int(c["main"]), c["phi_h"], c["phi_h_se"]) for c in rows]
+               c["dev"], int(c["main"]), c["phi_h"], c["phi_h_se"], c["drift"], c["drift_se"],
+               c["rate"], c["rate_se"], c["p_linear"], c["band_core"], c["band_core_se"], c["q6"],
+               c["strings_x"]) for c in rows]
     fig.save(columns, table, fmt=["s", ".5f", ".5f", "g", ".6g", "g", "g", "d", ".5g", ".3g",
-                                  ".5g", ".3g", ".5g", ".4f", "d", ".5f", ".5f"])
+                                  ".5g", ".3g", ".5g", ".4f", "d", ".5f", ".5f", ".4f", ".3g",
+                                  ".4f", ".3g", ".3g", ".3g", ".3g", ".3g", ".3g"])
+    zero_shear(run, rows)
+    decomposition(fig, rows)
 
-    # the plateau and step checks: the same (series, phi) at two Pe or two steps
+    # the plateau and step checks: the same (series, phi) at two neighbouring Pe, or at
+    # two steps
     for c in rows:
         for d in rows:
             same = c["series"] == d["series"] and abs(c["phi"] - d["phi"]) < 1e-3 and c is not d
-            pe_pair = c["Pe"] < d["Pe"] and c["dt"] == d["dt"]
+            higher = [e["Pe"] for e in rows if e["series"] == c["series"] and e["dt"] == c["dt"]
+                      and abs(e["phi"] - c["phi"]) < 1e-3 and e["Pe"] > c["Pe"]]
+            pe_pair = c["dt"] == d["dt"] and bool(higher) and d["Pe"] == min(higher)
             dt_pair = c["Pe"] == d["Pe"] and c["dt"] < d["dt"]
             if same and (pe_pair or dt_pair):
                 what = "Pe" if pe_pair else "dt"

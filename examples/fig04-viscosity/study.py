@@ -1,15 +1,18 @@
 #!/usr/bin/python3
 """Figure 4's recorded studies, one LAMMPS process per case of in.fig04, resumable.
 
-  /usr/bin/python3 examples/fig04-viscosity/study.py PLAN [workers] [out_dir]
-  (workers 0: no runs, only the analysis of the cases finished so far)
+  /usr/bin/python3 examples/fig04-viscosity/study.py PLAN [workers] [out_dir] [tags]
+  (workers 0: no runs, only the analysis of the cases finished so far; tags: a
+  comma-separated subset of the plan's cases to run, e.g. frozen_phi0.3_Pe1_dt0.005_L10)
 
 PLAN
   readings   : the readings of "DPD without the angular terms" against the rotational
                model at L = 10: series rot, std (gammaS = 0 everywhere), frozen (colloid
                spins not integrated) and colloid-std (gammaS = 0 for the colloid pairs
-               only), phi = 0.05 (the dilute limit), 0.1-0.5, and the two solvents;
-  zero-shear : the rotational model at phi = 0.4, 0.5, 0.6, Pe = 0.25-2 (the plateau).
+               only), phi = 0.05 (the dilute limit), 0.1-0.6, and the two solvents;
+  zero-shear : the rotational model at phi = 0.4, 0.5, 0.6, Pe = 0.25-4 (the plateau);
+  green-kubo : the rotational model at rest, phi = 0 and 0.3, every step's stress (the
+               Green-Kubo viscosity, an independent check of the Lees-Edwards values).
 Every case runs in its own folder of out_dir (default build/examples/fig04-PLAN) and is
 skipped when it has finished there with the same variables, so an interrupted study
 resumes; the cases run in the plan's order of priority. Run lengths come
@@ -28,10 +31,10 @@ REPO = HERE.parents[1]
 sys.path.insert(0, str(REPO / "python"))
 sys.path.insert(0, str(HERE))
 
-from analyze import main as analyze  # noqa: E402
+from analyze import green_kubo_main, main as analyze  # noqa: E402
 from dpdrot.params import D0, ETA_S, ETA_S_STANDARD, R_COLLOID, value  # noqa: E402
 from dpdrot.rheology import bicerano  # noqa: E402
-from dpdrot.study import figure_study, viscosity_run_length  # noqa: E402
+from dpdrot.study import figure_study, select_cases, viscosity_run_length  # noqa: E402
 
 DT = value("dt_production")
 # Pe per volume fraction: the lowest Pe at which a case reaches its error in affordable time
@@ -44,13 +47,19 @@ def run_length(phi, Pe, L, eps, eta_s=ETA_S):
     return viscosity_run_length(eta_s * float(bicerano(phi)), L**3, Pe * D0 / R_COLLOID**2, eps)
 
 
-def case(series, phi, Pe=None, L=10, eps=0.03):
+def case(series, phi, Pe=None, L=10, eps=0.03, min_strain=0.0, decompose=False):
+    """A case of in.fig04: its run length for the relative error eps, and at least
+    min_strain of production (the structure's own relaxation near phi_m); decompose: the
+    stress by type pair and part too (couette_stress.lmp)."""
     Pe = PE[phi] if Pe is None else Pe
     gdot = Pe * D0 / R_COLLOID**2
-    return dict(series=series, phi=phi, Pe=Pe, dt=DT, L=L,
-                time=round(run_length(phi, Pe, L, eps,
-                                      ETA_S_STANDARD if series == "std" else ETA_S)),
-                equil=round(max(50.0, 2.0 / gdot)))    # at least a strain of 2
+    time = max(run_length(phi, Pe, L, eps, ETA_S_STANDARD if series == "std" else ETA_S),
+               min_strain / gdot)
+    c = dict(series=series, phi=phi, Pe=Pe, dt=DT, L=L, time=round(time),
+             equil=round(max(50.0, 2.0 / gdot)))    # at least a strain of 2
+    if decompose:
+        c["decompose"] = "yes"
+    return c
 
 
 def plan(name):
@@ -64,25 +73,48 @@ def plan(name):
         order += [(0.05, ("rot", "std", "frozen", "colloid-std"), 0.02)]
         order += [(phi, ("rot", "std"), 0.03) for phi in (0.2, 0.4)]
         order += [(phi, ("rot", "std", "frozen", "colloid-std"), 0.03) for phi in (0.1, 0.3, 0.5)]
+        order += [(0.6, ("rot", "std", "frozen", "colloid-std"), 0.03)]
         for phi, series, eps in order:
-            cases += [case(s, phi, eps=eps) for s in series]
+            # the stress decomposition where the rotational model and gammaS = 0 part
+            cases += [case(s, phi, eps=eps, min_strain=3.0 if phi >= 0.6 else 0.0,
+                           decompose=s in ("rot", "std") and phi in (0.3, 0.5))
+                      for s in series]
         return cases
     if name == "zero-shear":
-        cases = [case("rot", 0.0, Pe=1, eps=0.01)]
+        # the solvent is Newtonian: its 1 % at a high rate; five Pe per phi for the
+        # four-parameter Cross fit, each over a strain of at least 3
+        cases = [case("rot", 0.0, Pe=10, eps=0.01)]
         for phi in (0.4, 0.5, 0.6):
-            cases += [case("rot", phi, Pe=Pe, eps=0.05) for Pe in (2, 1, 0.5, 0.25)]
+            cases += [case("rot", phi, Pe=Pe, eps=0.05, min_strain=3.0)
+                      for Pe in (4, 2, 1, 0.5, 0.25)]
         return cases
-    raise SystemExit(f"study.py: unknown plan {name}: use readings or zero-shear")
+    if name == "green-kubo":
+        # at rest, every step recorded; lengths from the error of a Green-Kubo integral,
+        # eps^2 ~ 2 window / (5 T) over five independent components: 4 % at the solvent's
+        # window of 5, 8 % at the suspension's 50
+        return [dict(series="rot", phi=phi, Pe=0, dt=DT, L=10, time=time, equil=50,
+                     every_step="yes") for phi, time in ((0.0, 600), (0.3, 1500))]
+    raise SystemExit(f"study.py: unknown plan {name}: use readings, zero-shear or green-kubo")
 
 
 def tag(c):
     return f"{c['series']}_phi{c['phi']:g}_Pe{c['Pe']:g}_dt{c['dt']:g}_L{c['L']:g}"
 
 
-def main(plan_name="readings", workers="2", out_dir=None):
-    figure_study(HERE / "in.fig04", plan(plan_name),
-                 Path(out_dir or REPO / f"build/examples/fig04-{plan_name}"), tag, int(workers),
-                 analyze)
+def main(plan_name="readings", workers="2", out_dir=None, tags=None):
+    """The study; the readings' analysis adds the zero-shear study's eta0_r, the
+    Green-Kubo analysis compares with the readings' Lees-Edwards values (their default
+    folders)."""
+    cases = select_cases(plan(plan_name), tags, tag, f"plan {plan_name}")
+    folder = REPO / "build/examples"
+    if plan_name == "green-kubo":
+        def reduce(run, mode):
+            return green_kubo_main(run, folder / "fig04-readings")
+    else:
+        def reduce(run, mode):
+            return analyze(run, mode, folder / "fig04-zero-shear")
+    figure_study(HERE / "in.fig04", cases,
+                 Path(out_dir or folder / f"fig04-{plan_name}"), tag, int(workers), reduce)
 
 
 if __name__ == "__main__":

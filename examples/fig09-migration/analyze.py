@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from dpdrot import (centre_fit, correlated_mean, fold_halves, mean_sem,  # noqa: E402
+from dpdrot import (cautious_mean, centre_fit, fold_halves, mean_sem,  # noqa: E402
                     read_ave_chunk, rpf_viscosity, slab_stress, sphere_volume_fraction)
 from dpdrot.flow import (first_crossing, fold_contrasts_p, fold_symmetry_p,  # noqa: E402
                          relaxation_fit, rpf_stress_from_density)
@@ -84,14 +84,6 @@ def folded(y, blocks, height, parity):
     return s, fold, fold_se, float(np.sqrt(np.mean(spread**2)) / np.sqrt(np.mean(se**2)))
 
 
-def ratio_mean(series):
-    """(mean, SE) of the blocks' centre/edge ratios: the larger of the independent-block
-    error and the autocorrelation error (the structure fluctuates over hundreds of time
-    units, longer than a block)."""
-    mean, se = mean_sem(series)
-    return mean, max(se, correlated_mean(series).sem)
-
-
 def centre_edge(s, phi, H):
     centre, edge = s >= 3 * H / 8, s < H / 8
     return phi[..., centre].mean(axis=-1) / phi[..., edge].mean(axis=-1)
@@ -137,8 +129,10 @@ def measure(run, c):
                   for q in np.array_split(np.arange(len(phi_blocks)), 4)]
         late_ratio = np.array([centre_edge(s, fold_halves(y, b / bulk, height, 1)[1], c["H"])
                                for b in phi_blocks[late]])
+        # the blocks' ratios fluctuate over hundreds of time units, longer than a block
+        ratio = cautious_mean(late_ratio)
         c.update(phi_s=phi, phi_se=phi_se, phi_spread=phi_spread, quarters=ratios,
-                 ratio=ratio_mean(late_ratio), bulk=bulk)
+                 ratio=(ratio.mean, ratio.sem), bulk=bulk)
         # the halves' symmetry against the configuration's own count fluctuations (the
         # block noise misses them: the structure relaxes over hundreds of time units)
         dy = y[1] - y[0]

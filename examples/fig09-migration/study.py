@@ -20,7 +20,7 @@ HERE = Path(__file__).resolve().parent
 sys.path[:0] = [str(HERE.parents[1] / "python"), str(HERE)]
 
 from analyze import main as analyze  # noqa: E402
-from dpdrot.study import deck_cases, figure_study  # noqa: E402
+from dpdrot.study import deck_cases, figure_study, select_cases  # noqa: E402
 
 
 def tag(c):
@@ -33,12 +33,7 @@ def main(workers="2", out_dir=None, time=None, tags=None):
     for c in cases:
         if time is not None and float(c["time"]) == longest:
             c["time"] = time
-    if tags:
-        wanted = set(tags.split(","))
-        unknown = wanted - {tag(c) for c in cases}
-        if unknown:
-            raise SystemExit(f"study.py: no case {', '.join(sorted(unknown))} in in.fig09")
-        cases = [c for c in cases if tag(c) in wanted]
+    cases = select_cases(cases, tags, tag, "in.fig09")
     cases.sort(key=lambda c: -float(c["time"]))       # the longest first
     figure_study(HERE / "in.fig09", cases,
                  Path(out_dir or HERE.parents[1] / "build/examples/fig09-study"), tag,

@@ -13,14 +13,12 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-from dpdrot import (BlockStats, combine_replicas, mean_sem, ratio_error, read_csv,  # noqa: E402
-                    read_dump_cells, read_dump_frames)
+from dpdrot import BlockStats, combine_replicas, mean_sem, ratio_error, read_csv  # noqa: E402
 from dpdrot.figure import Figure, arguments  # noqa: E402
-from dpdrot.rheology import (bicerano, cross_fit, lees_edwards_cases,  # noqa: E402
+from dpdrot.rheology import (bicerano, cross_fit, end_state, lees_edwards_cases,  # noqa: E402
                              poiseuille_local_rheology, steady_state_drift)
 
 from dpdrot.params import D0, ETA_S, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
-from dpdrot.structure import BOND_CUT, bond_order, bond_order_random, find_strings  # noqa: E402
 
 # the zero-shear plateau of the normal-stress coefficients: the points at or below this Pe
 PE_PLATEAU = 1.0
@@ -36,21 +34,6 @@ def sign_word(mean, se):
 def weighted_mean(values, errors):
     w = 1 / np.asarray(errors, dtype=float) ** 2
     return float(np.sum(w * values) / np.sum(w)), float(1 / np.sqrt(np.sum(w)))
-
-
-def end_state(case):
-    """The structure of a case's final frame (final_<tag>.dump beside its stress file),
-    or None: the fractions of colloids in strings along x (the flow) and along z (the
-    isotropic reference), and the global Q6 over its value for as many random bonds."""
-    dump = case["path"].parent / case["path"].name.replace("stress_", "final_", 1).replace(
-        ".dat", ".dump")
-    if not dump.exists():
-        return None
-    x = read_dump_frames(dump, ["x", "y", "z"])[-1]
-    cell = read_dump_cells(dump)[-1]
-    q6, bonds = bond_order(x, cell, BOND_CUT * R_COLLOID)
-    return (find_strings(x, cell, axis=0).fraction, find_strings(x, cell, axis=2).fraction,
-            q6 / bond_order_random(bonds)[0])
 
 
 def reduce(run):

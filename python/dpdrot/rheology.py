@@ -5,8 +5,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .readers import read_ave_time
-from .stats import BlockStats, block_average, correlated_mean
+from .params import KT, R_COLLOID
+from .readers import read_ave_chunk, read_ave_time, read_dump_cells, read_dump_frames
+from .stats import BlockStats, block_average, cautious_mean
 
 PHI_M = 0.65
 
@@ -42,9 +43,7 @@ def stress_mean(series, nblocks: int = 20) -> BlockStats:
     stress can stay correlated longer than a block: structural relaxation takes R^2/D0 = 64
     time units at rest)."""
     x = np.asarray(series, dtype=float).ravel()
-    nblocks = max(2, min(nblocks, x.size // 5))
-    blocks, tau = block_average(x, nblocks), correlated_mean(x)
-    return BlockStats(blocks.mean, max(blocks.sem, tau.sem), min(nblocks, tau.nblocks))
+    return cautious_mean(x, max(2, min(nblocks, x.size // 5)))
 
 
 def lees_edwards_viscosity(pxy, shear_rate, nblocks=20):
@@ -168,3 +167,104 @@ def poiseuille_local_rheology(s, v, v_se, phi_local, half_width: float, rho: flo
     pe = rate * radius**2 / d0
     return dict(s=mid, rate=rate, Pe=pe, eta_r=eta_r, eta_r_se=eta_r_se, phi=phi, a_phi=a,
                 Pe_shifted=pe / a, eta_r_shifted=eta_r * a, eta_r_shifted_se=eta_r_se * a)
+
+
+# ---- what couette_stress.lmp writes beside a case's stress file -------------------------
+
+def case_file(case, kind: str, suffix: str = ".dat") -> Path:
+    """The file kind_<tag><suffix> beside a case's stress_<tag>.dat."""
+    path = Path(case["path"])
+    return path.parent / f"{kind}{path.stem[len('stress'):]}{suffix}"
+
+
+def end_state(case):
+    """The structure of a case's final frame (final_<tag>.dump), or None: the fractions of
+    colloids in strings along x (the flow) and along z (the isotropic reference), and the
+    global Q6 over its value for as many random bonds."""
+    from .structure import BOND_CUT, bond_order, bond_order_random, find_strings
+    dump = case_file(case, "final", ".dump")
+    if not dump.exists():
+        return None
+    x = read_dump_frames(dump, ["x", "y", "z"])[-1]
+    cell = read_dump_cells(dump)[-1]
+    q6, bonds = bond_order(x, cell, BOND_CUT * R_COLLOID)
+    return (find_strings(x, cell, axis=0).fraction, find_strings(x, cell, axis=2).fraction,
+            q6 / bond_order_random(bonds)[0])
+
+
+def shear_profile(case):
+    """The streaming velocity v_x(y) of all atoms (profile_<tag>.dat, blocks of 50 time
+    units) against the imposed line, as flow.lees_edwards_banding in units of gdot L
+    (slope, Hotelling's test of linearity on the lowest Fourier modes, the shear rate
+    within one colloid diameter of the periodic boundary over the core's), or None when
+    there are too few blocks for the test."""
+    from .flow import lees_edwards_banding
+    path = case_file(case, "profile")
+    if not path.exists():
+        return None
+    _, names, data = read_ave_chunk(path)
+    y = data[0, :, names.index("Coord1")]
+    v = data[:, :, names.index("vx")] / (case["gdot"] * case["L"])
+    try:
+        return lees_edwards_banding(y, v, 1.0, 1.0, 2 * R_COLLOID / case["L"])
+    except ValueError:
+        return None
+
+
+PAIR_ROWS = ("ss", "cs", "cc")
+
+
+def stress_parts(case):
+    """The shear stress -p_yx / gdot of each part (parts_<tag>.dat and kinetic_<tag>.dat
+    of a run with -var decompose yes, compute pressure/rot/types under fix shardlow/rot),
+    or None: a dict of stress_mean BlockStats keyed by (pairs, part), pairs ss, cs, cc and
+    part "conservative" (the pair style's forces), "central friction+noise" and
+    "noncentral friction+noise" (the sweep's impulses along r_ij and normal to it: the
+    shear friction, which carries the torques), and ("s", "kinetic"), ("c", "kinetic") for
+    the solvent's and the colloids' momentum transport. The parts sum to the case's eta
+    (each sample, to the files' printed precision). Files of 18 columns (without the
+    noncentral split) give "friction+noise" whole."""
+    parts, kinetic = case_file(case, "parts"), case_file(case, "kinetic")
+    if not (parts.exists() and kinetic.exists()):
+        return None
+    _, names, data = read_ave_chunk(parts)
+    knames, kdata = read_ave_time(kinetic)
+    volume = case["L"] ** 3
+
+    def shear(column, row):          # pyx is the 7th of each block of nine
+        return -data[:, row, names.index(f"c_parts[{column + 7}]")] / case["gdot"]
+
+    split = "c_parts[36]" in names
+    out = {}
+    for row, pairs in enumerate(PAIR_ROWS):
+        out[(pairs, "conservative")] = stress_mean(shear(0, row))
+        if split:
+            noncentral = shear(27, row)
+            out[(pairs, "central friction+noise")] = stress_mean(shear(9, row) - noncentral)
+            out[(pairs, "noncentral friction+noise")] = stress_mean(noncentral)
+        else:
+            out[(pairs, "friction+noise")] = stress_mean(shear(9, row))
+    for who, name in (("s", "c_tsol[4]"), ("c", "c_tcol[4]")):
+        out[(who, "kinetic")] = stress_mean(-kdata[:, knames.index(name)] / volume / case["gdot"])
+    return out
+
+
+def green_kubo_viscosity(p, volume: float, sample_time: float, window: float,
+                         kT: float = KT, max_blocks: int = 10):
+    """The Green-Kubo shear viscosity eta = V / (10 kT) int_0^window sum_ab
+    <P_ab(0) P_ab(t)> dt over the traceless symmetric part of the pressure tensor (the
+    five independent components of an isotropic fluid), from every-step samples p (steps,
+    9: xx yy zz xy xz yz yx zx zy, compute pressure/rot). The off-diagonals are
+    symmetrised, (p_ab + p_ba) / 2: with spins integrated the antisymmetric part carries
+    the spin relaxation, not the shear viscosity. Returns (BlockStats over independent
+    blocks, lags, running integral of the mean autocorrelation in viscosity units)."""
+    from .friction import green_kubo
+    p = np.asarray(p, dtype=float)
+    off = (p[:, 3:6] + p[:, 6:9]) / 2
+    diag = p[:, :3] - p[:, :3].mean(axis=1, keepdims=True)
+    # sum_ab over nine components: each off-diagonal twice, each diagonal once
+    x = np.concatenate([np.sqrt(2) * off, diag], axis=1)
+    scale = volume / (10 * kT) * x.shape[1]     # green_kubo averages over the columns
+    stats, lags, acf = green_kubo(x, sample_time, window, max_blocks)
+    running = scale * sample_time * (np.cumsum(acf) - 0.5 * (acf[0] + acf))
+    return BlockStats(scale * stats.mean, scale * stats.sem, stats.nblocks), lags, running

@@ -66,6 +66,21 @@ def correlated_mean(series, window: float = 5.0) -> BlockStats:
                       int(n / (2 * tau_int)))
 
 
+def cautious_mean(series, nblocks: int | None = None) -> BlockStats:
+    """Mean of a correlated series with the larger of two standard errors: that of
+    nblocks contiguous blocks (None: every sample its own block, for samples that are
+    themselves block means) and that of its integrated autocorrelation time
+    (correlated_mean), for series whose slowest fluctuations may outlast a block."""
+    x = np.asarray(series, dtype=float).ravel()
+    if nblocks is None:
+        mean, sem = mean_sem(x)
+        blocks = BlockStats(float(mean), float(sem), x.size)
+    else:
+        blocks = block_average(x, nblocks)
+    tau = correlated_mean(x)
+    return BlockStats(blocks.mean, max(blocks.sem, tau.sem), min(blocks.nblocks, tau.nblocks))
+
+
 def combine_replicas(runs) -> BlockStats:
     """One value from independent replicas' BlockStats: their mean, and as its error the
     spread of the replicas when there are three or more (independent starts: valid however

@@ -59,6 +59,18 @@ def run_cases(deck: Path, cases: list[dict], out: Path, tag, workers: int = 2,
     return done
 
 
+def select_cases(cases: list[dict], tags: str | None, tag, what: str) -> list[dict]:
+    """The cases whose tag is in the comma-separated list tags (all when tags is empty);
+    an unknown tag is an error naming it."""
+    if not tags:
+        return cases
+    wanted = set(tags.split(","))
+    unknown = wanted - {tag(c) for c in cases}
+    if unknown:
+        raise SystemExit(f"study: no case {', '.join(sorted(unknown))} in {what}")
+    return [c for c in cases if tag(c) in wanted]
+
+
 def figure_study(deck: Path, cases: list[dict], out: Path, tag, workers: int, analyze,
                  mode: str = "full"):
     """A figure's recorded study: print the cases, run them (run_cases; workers 0 runs
