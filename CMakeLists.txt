@@ -79,12 +79,12 @@ target_include_directories(dpdrot_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/s
 # The plugin and the kernel tests are compiled alike.
 target_compile_options(dpdrot_kernel INTERFACE -fno-math-errno -fno-trapping-math -fopenmp-simd
   -ffp-contract=off)
-# the host's instruction set (AVX2/AVX-512 lanes: fix shardlow/rot 1.12-1.28 x faster,
-# doc/benchmarks.md). OFF (the default) builds portable code, whose sweep takes the scalar
-# passes: its trajectories are bitwise those the tests' statistical margins were set on.
-# Either build gives the same physics; the lanes' exp changes the last bits, and so the
-# realization of every run.
-option(DPDROT_NATIVE "Build the plugin for the host's instruction set (-march=native)" OFF)
+# the host's instruction set (the default; AVX2/AVX-512 lanes: fix shardlow/rot 1.12-1.28 x
+# faster, doc/benchmarks.md). OFF builds portable code (SSE2), whose sweep takes the scalar
+# passes, for a plugin that must run on other machines than the one that built it. Either
+# build gives the same physics; the lanes' exp changes the last bits, and so the
+# realization of every run (the tests' margins hold for both, bench/realizations.py).
+option(DPDROT_NATIVE "Build the plugin for the host's instruction set (-march=native)" ON)
 if(DPDROT_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native DPDROT_HAVE_MARCH_NATIVE)

@@ -9,13 +9,19 @@ restart; a build's ratio to the first build is taken between the same state of a
 processes. Medians and quartiles over the rounds.
 
   /usr/bin/python3 bench/production.py [BUILD ...] [--rounds 5] [--steps 2000] [--np 1]
-      [--phi 0.1 0.3 0.5] [--L 10 20] [--out DIR]
+      [--phi 0.1 0.3 0.5] [--L 10 20] [--out DIR] [--parallel]
 
 A build is a directory with dpdrotplugin.so and env.sh (default: build/). --steps is the
-length at L = 10; larger boxes run steps (10/L)^3 so that every timing is about as long."""
+length at L = 10; larger boxes run steps (10/L)^3 so that every timing is about as long.
+--parallel: each round and build runs one rank alone, two ranks, and two one-rank
+processes side by side (the machine's own two-core limit: two independent runs); it
+reports the two-rank rate over each of those, and the sweep's ghost exchanges per step
+and their cost (fix shardlow/rot's line in the log)."""
 
 import argparse
+import re
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -60,6 +66,63 @@ def run_steps(steps, L):
     return max(50, int(round(steps * (10.0 / L) ** 3)))
 
 
+def exchanges(text):
+    """(ghost exchanges per step, microseconds per exchange) of every run on several ranks."""
+    return [(int(n), float(us)) for n, us in re.findall(
+        r"Fix shardlow/rot: \d+ colours, (\d+) ghost exchanges per step;.*\(([0-9.eE+-]+) us per", text)]
+
+
+def quartiles(x):
+    return f"{np.median(x):.3g} ({np.percentile(x, 25):.3g}, {np.percentile(x, 75):.3g})"
+
+
+def parallel(args, builds, states, deck, out, dt):
+    """One rank alone, two ranks, two one-rank processes side by side, per round and build."""
+    keys = ("one", "two_ranks", "side_by_side")
+    rate = {k: np.zeros((len(builds), args.rounds, len(states))) for k in keys}
+    cost = np.zeros((len(builds), args.rounds, len(states), 2))
+    rates = lambda text: [run_steps(args.steps, L) * dt / t
+                          for (_, L), t in zip(states, loop_times(text)[1::2])]
+    for r in range(args.rounds):
+        for b, build in enumerate(builds):
+            run = lambda name, n: run_deck(deck, out / f"{name}-{b}-{r}", nprocs=n,
+                                           variables=PATHS, build=build, timeout=3600).stdout
+            rate["one"][b, r] = rates(run("one", 1))
+            text = run("two", 2)
+            rate["two_ranks"][b, r] = rates(text)
+            # builds before the exchange report print none
+            cost[b, r] = exchanges(text)[1::2] or np.nan
+            with ThreadPoolExecutor(2) as pool:
+                pair = list(pool.map(lambda k: rates(run(f"pair{k}", 1)), (0, 1)))
+            rate["side_by_side"][b, r] = np.mean(pair, axis=0)
+    lines = [f"time units per wall-clock second, fix shardlow/rot + mvv/rot at dt {dt:g}, "
+             f"{args.rounds} rounds: median (quartiles). one: one rank alone; two: one run on "
+             "two ranks; pair: each of two one-rank runs side by side"]
+    rows = []
+    for s, (phi, L) in enumerate(states):
+        for b, build in enumerate(builds):
+            one, two, pair = (rate[k][b, :, s] for k in keys)
+            n_ex, us = cost[b, :, s, 0], cost[b, :, s, 1]
+            lines.append(f"  phi {phi:g} L {L:g} [{b}]: one {quartiles(one)}, two {quartiles(two)},"
+                         f" pair {quartiles(pair)}; two/one {quartiles(two / one)}, two/pair "
+                         f"{quartiles(two / pair)} (2 = as good as two independent runs); "
+                         f"{n_ex[0]:.0f} exchanges per step, {quartiles(us)} us each")
+            if b:
+                lines.append(f"  phi {phi:g} L {L:g} [{b}]/[0] two ranks: "
+                             f"{quartiles(two / rate['two_ranks'][0, :, s])}")
+            rows += [(phi, L, b, r, one[r], two[r], pair[r], n_ex[r], us[r])
+                     for r in range(args.rounds)]
+    lines += [f"  [{b}] = {build.path}" for b, build in enumerate(builds)]
+    text = "\n".join(lines)
+    print(text)
+    (out / "summary_parallel.txt").write_text(text + "\n")
+    with open(out / "production_parallel.csv", "w") as f:
+        f.write("phi,L,build,round,one_rank,two_ranks,side_by_side_each,exchanges_per_step,"
+                "us_per_exchange\n")
+        for row in rows:
+            f.write(",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in row) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("builds", nargs="*", default=[str(REPO / "build")])
@@ -69,6 +132,8 @@ def main():
     ap.add_argument("--phi", type=float, nargs="+", default=[0.1, 0.3, 0.5])
     ap.add_argument("--L", type=float, nargs="+", default=[10.0, 20.0])
     ap.add_argument("--out", default=str(REPO / "build/bench/production"))
+    ap.add_argument("--parallel", action="store_true",
+                    help="one rank, two ranks and two one-rank runs side by side")
     args = ap.parse_args()
     out = Path(args.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -77,6 +142,8 @@ def main():
     build_states(builds[0], states, out)
     dt = value("dt_production")
     deck = timing_deck(states, out, args.steps)
+    if args.parallel:
+        return parallel(args, builds, states, deck, out, dt)
     # rate[b][r][s]: time units per wall-clock second
     rate = np.zeros((len(builds), args.rounds, len(states)))
     for r in range(args.rounds):
@@ -85,7 +152,7 @@ def main():
                             build=build, timeout=3600).stdout
             timed = loop_times(text)[1::2]
             rate[b, r] = [run_steps(args.steps, L) * dt / t for (_, L), t in zip(states, timed)]
-    q = lambda x: f"{np.median(x):.3g} ({np.percentile(x, 25):.3g}, {np.percentile(x, 75):.3g})"
+    q = quartiles
     lines = [f"time units per wall-clock second, fix shardlow/rot + mvv/rot at dt {dt:g}, "
              f"{args.np} rank(s), {args.rounds} rounds: median (quartiles); per core-second "
              f"divide by {args.np}"]

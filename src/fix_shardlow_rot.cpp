@@ -152,6 +152,10 @@ void FixShardlowRot::init()
 
   noise = DPDRot::PairNoise(static_cast<uint32_t>(pair_view.seed), DPDRot::STREAM_PAIR_UPDATE);
   ghost_pairs = comm->nprocs > 1;
+  // the sweep's cells belong to ranks by their place in the processor grid
+  if (ghost_pairs && comm->style != Comm::BRICK)
+    error->all(FLERR, "Fix shardlow/rot on several MPI ranks needs comm_style brick "
+               "(a processor grid), not comm_style tiled");
   // LAMMPS builds lists with ghost pairs only from standard bins
   if (ghost_pairs && neighbor->style != Neighbor::BIN)
     error->all(FLERR, "Fix shardlow/rot on several MPI ranks needs neighbor style bin "
@@ -297,6 +301,22 @@ void FixShardlowRot::check_setup()
     ncell[d] = n;
     // parity colours; an odd periodic row closes with a third colour
     ncolour[d] = ncell[d] == 1 ? 1 : (periodic[d] && ncell[d] % 2) ? 3 : 2;
+  }
+  // Ghosts are exchanged only between colours whose classes differ along a dimension
+  // with several ranks. Two ranks differ in their place along such a dimension, where
+  // cells of one class lie a cell apart; so within a run of colours that agree there, no
+  // particle is touched by two ranks, and each rank's view of the particles it touches
+  // (the owners' values before the run plus its own increments) is exact. The colour
+  // order, and with it the trajectory, is that of any other decomposition.
+  ncolours = ncolour[0] * ncolour[1] * ncolour[2];
+  exchange_before.assign(ncolours + 1, ghost_pairs);
+  for (int c = 1; c < ncolours; c++) {
+    const int prev[3] = {(c - 1) % ncolour[0], (c - 1) / ncolour[0] % ncolour[1],
+                         (c - 1) / (ncolour[0] * ncolour[1])};
+    const int cur[3] = {c % ncolour[0], c / ncolour[0] % ncolour[1], c / (ncolour[0] * ncolour[1])};
+    bool differ = false;
+    for (int d = 0; d < 3; d++) differ = differ || (comm->procgrid[d] > 1 && prev[d] != cur[d]);
+    exchange_before[c] = ghost_pairs && differ;
   }
   if (ghost_pairs && comm->get_comm_cutoff() < required_ghost_cutoff())
     error->all(FLERR, "Fix shardlow/rot needs a ghost cutoff of {}, have {}",
@@ -531,7 +551,6 @@ void FixShardlowRot::order_sweep(const std::vector<size_t> &order)
   reach.resize(sweep.size());
   for (size_t k = 0; k < sweep.size(); k++)
     reach[k] = {sweep[k].i, sweep[k].j, sweep[k].cutsq};
-  ncolours = ncolour[0] * ncolour[1] * ncolour[2];
   colour_begin.assign(ncolours + 1, 0);
   for (int c = 0; c <= ncolours; c++) colour_begin[c] = count[static_cast<size_t>(c) * ncells];
 }
@@ -604,16 +623,36 @@ void FixShardlowRot::initial_integrate(int vflag)
   const Sweep sweep_fn =
       sweeps[4 * ghost_pairs + 2 * (domain->deform_vremap != 0) + (vflag_global || vflag_atom)];
   for (int colour = 0; colour < ncolours; colour++) {
-    if (ghost_pairs) comm->forward_comm(this);
+    if (exchange_before[colour]) exchange([&] { comm->forward_comm(this); });
     (this->*sweep_fn)(colour, dt);
-    if (ghost_pairs) comm->reverse_comm(this, 6);
+    if (exchange_before[colour + 1]) exchange([&] { comm->reverse_comm(this, 6); });
   }
+  exchange_steps++;
   // the per-atom virial of ghost canonical copies goes to their owners
   if (ghost_pairs && vflag_atom) {
     reverse_virial = true;
     comm->reverse_comm(this, asym.atom ? 6 + DPDRotAsym::NASYM : 6);
     reverse_virial = false;
   }
+}
+
+/* what the sweep's ghost exchanges cost on several ranks (the run's log): how many per
+   step, and their wall time on the slowest rank (its waits included) */
+void FixShardlowRot::post_run()
+{
+  if (!ghost_pairs || exchange_steps == 0) return;
+  double wall = 0.0;
+  MPI_Allreduce(&exchange_wall, &wall, 1, MPI_DOUBLE, MPI_MAX, world);
+  const int per_step = 2 * static_cast<int>(std::count(exchange_before.begin(),
+                                                       exchange_before.end() - 1, true));
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "Fix shardlow/rot: {} colours, {} ghost exchanges per step; {:.4g} s in "
+                   "them over {} steps ({:.4g} us per exchange, slowest rank)\n",
+                   ncolours, per_step, wall, exchange_steps,
+                   1e6 * wall / (static_cast<double>(per_step) * exchange_steps));
+  exchange_wall = 0.0;
+  exchange_steps = 0;
 }
 
 /* positions stay fixed during the sweep: the pairs in range, their geometry and their

@@ -13,6 +13,7 @@ FixStyle(shardlow/rot,FixShardlowRot);
 #define LMP_FIX_SHARDLOW_ROT_H
 
 #include "fix.h"
+#include "platform.h"
 #include "pair_dpd_rot.h"
 
 #include "dpd_rot_noise.h"
@@ -36,6 +37,7 @@ class FixShardlowRot : public Fix {
   void init_list(int, class NeighList *) override;
   void setup(int) override;
   void initial_integrate(int) override;
+  void post_run() override;
 
   // The stress of noncentral forces (computes pressure/rot and stress/rot/atom): this
   // rank's antisymmetric virial A of the step's impulses (J/dt along r_ij, as the
@@ -135,6 +137,18 @@ class FixShardlowRot : public Fix {
   std::vector<double> inv_mass, inv_inertia;  // per atom, at the last build (inv_inertia 0
                                               // for a frozen spin, -1 for zero radius)
   bool ghost_pairs;               // several ranks: pairs between ghosts, comm per colour
+  // several ranks: whether ghosts are exchanged before colour c (the owners' values
+  // forward) and after colour c - 1 (the ghosts' increments back); ncolours + 1 entries
+  std::vector<bool> exchange_before;
+  // the ghost exchanges of this run (reported by post_run): wall time, steps swept
+  double exchange_wall = 0.0;
+  bigint exchange_steps = 0;
+  template <typename Comm> void exchange(Comm &&comm_call)
+  {
+    const double start = platform::walltime();
+    comm_call();
+    exchange_wall += platform::walltime() - start;
+  }
   // canonical copy of each tag at the last build: an array by tag where tags are dense
   // enough (as LAMMPS's own atom map), else a hash
   bool canonical_by_array;

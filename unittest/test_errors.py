@@ -177,6 +177,8 @@ CASES = [
      "fix 1 all nve/sphere\n", "Fix shardlow/rot does not support run_style respa"),
     ("shardlow_multi_neighbor_on_ranks", ROT_OK + "neighbor 0.3 multi\nfix s all shardlow/rot\n"
      "fix 1 all nve/sphere\n", "needs neighbor style bin", 2),
+    ("shardlow_tiled_on_ranks", ROT_OK + "comm_style tiled\nfix s all shardlow/rot\n"
+     "fix 1 all nve/sphere\n", "needs comm_style brick", 2),
     ("shardlow_box_too_small", box(L=2.5) + ROT + ROT_COEFF + "fix s all shardlow/rot\n"
      "fix 1 all nve/sphere\n", "at least 2 (cutoff + skin) = 2.6, found 2.5 along x"),
     # --- compute pressure/rot, stress/rot/atom

@@ -48,11 +48,15 @@ def by_quantity(path):
 
 def test_calibration_quick(build, tmp_path):
     """Single-colloid hydrodynamics with the calibrated set at its production step (fix
-    shardlow/rot, dt_production; short runs). Measured in the quick run: drag ratio
-    0.987 +- 0.056 (U = 0.3, 40 time units), torque ratio 0.874 +- 0.029 (Omega = 1, 20),
+    shardlow/rot, dt_production; short runs: U = 0.3 for 120 time units, Omega = 1 for 60),
     eta_s 3.711 +- 0.056 (RPF); the step study at the same step (doc/calibration.md,
     "Hydrodynamics at the production step") gives drag 1.032 +- 0.019 and torque
-    0.943 +- 0.021."""
+    0.943 +- 0.021. Four realizations at a third of these lengths (bench/realizations.py
+    calibration, doc/calibration.md "Realization spread"): drag 1.013 (SD 0.024, quoted
+    errors 0.049-0.102), torque 0.914 (SD 0.039, quoted 0.024-0.068): the 10-block errors
+    scatter by a factor 2-3 and twice in four exceeded the bounds below, which at three
+    times the length are 1.8 times their expected values (the 99.9 % point of an error
+    from 10 blocks)."""
     out = run_example("calibration", tmp_path)
     rows = by_quantity(tmp_path / "calibration.csv")
     drag, drag_se = rows["drag_ratio"]

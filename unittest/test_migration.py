@@ -13,9 +13,13 @@ from conftest import run_example
 
 
 def test_fig09_solvent_parabola_gives_eta_s(build, tmp_path):
-    """W = 6, H = 8, accel 0.08, 60 time units: the solvent's viscosity from its reverse-
-    Poiseuille parabola within 5 % of the set's eta_s (measured 3.50 +- 0.05 against
-    3.628, Ma 0.13); the measured shear stress profile balances the body force; the
+    """W = 6, H = 8, accel 0.08, the solvent for 300 time units, the suspension for 60: the
+    solvent's viscosity from its reverse-Poiseuille parabola within 5 % of the set's eta_s
+    (six realizations, bench/realizations.py fig09, doc/migration.md: 3.607, SD 0.068
+    between them, against 3.628, Ma 0.13; the band is 2.7 SD; the quoted SE, 0.036,
+    underestimates the spread, as block errors of 5 time units do with the channel's
+    slowest mode relaxing over about 5; at 60 time units the SD was 0.146 and 5 % failed
+    one realization in five); the measured shear stress profile balances the body force; the
     suspension's halves are symmetric within the configuration's count fluctuations, its
     colloids follow the solvent within Faxen's lag, and its phi integrates to the bulk
     value."""

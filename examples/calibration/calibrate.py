@@ -2,8 +2,10 @@
 """Calibration and hydrodynamic validation of the colloid model.
 
   /usr/bin/python3 examples/calibration/calibrate.py [quick|full] [nprocs] [out_dir]
-                                                    [integrator] [dt]
-(nprocs: MPI ranks of the solvent runs; the one-colloid runs use one rank)
+                                                    [integrator] [dt] [-var name value ...]
+(nprocs: MPI ranks of the solvent runs; the one-colloid runs use one rank; dt "default":
+the integrator's; -var: LAMMPS variables of the colloid decks, e.g. -var seed 4711
+-var build_seed 917 for another realization)
 
 Measures, for the parameter set potentials/suspension.lmp, with the colloid runs at the
 given integrator and step (default: the production step of the set, dt_production with
@@ -62,7 +64,9 @@ PRODUCTION = ("shardlow", value("dt_production"))
 MODES = {
     # rc_cs scan; run lengths in time units (the driven error sqrt(2 kT zeta / T) / (zeta U)
     # does not depend on the step); solvent runs at their own step
-    "quick": dict(rc_scan=None, torque_time=20, drag_time=40, drag_speed=0.3, gk_L=8,
+    # quick: long enough that the 10-block errors of the driven runs stay below the test's
+    # bounds in every realization (doc/calibration.md, "Realization spread")
+    "quick": dict(rc_scan=None, torque_time=60, drag_time=120, drag_speed=0.3, gk_L=8,
                   gk_phi=0.03, gk_time=200, solvent_time=20, solvent_L=8, solvent_dt=0.005,
                   stab_time=1.0),
     "full": dict(rc_scan=(1.28, 1.33, 1.38), torque_time=60, drag_time=160, drag_speed=0.3,
@@ -73,9 +77,12 @@ STABILITY_STEPS = {"mvv": (0.0002, 0.0003, 0.0004, 0.0005),
                    "shardlow": (0.005, 0.01, 0.02)}
 
 
+DECK_VARIABLES = {}    # -var of the command line: every colloid deck gets them
+
+
 def run(deck, path, nprocs=1, **variables):
     """A deck of this folder, resumable (dpdrot.runner.run_resumable)."""
-    return run_resumable(HERE / deck, path, nprocs, **variables)
+    return run_resumable(HERE / deck, path, nprocs, **variables, **DECK_VARIABLES)
 
 
 def colloid_mass(path):
@@ -164,10 +171,14 @@ def ratio_row(name, rc, stats, reference):
     return (name, rc, stats.mean / reference, stats.sem / reference)
 
 
-def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=None):
+def main(mode="quick", nprocs="2", out_dir=None, integrator=PRODUCTION[0], dt=None, *lammps):
     m = MODES[mode]
     nprocs = int(nprocs)
-    dt = float(dt) if dt is not None else (PRODUCTION[1] if integrator == "shardlow" else 0.0002)
+    dt = float(dt) if dt not in (None, "default") else (
+        PRODUCTION[1] if integrator == "shardlow" else 0.0002)
+    if len(lammps) % 3 or any(flag != "-var" for flag in lammps[::3]):
+        raise SystemExit(f"calibrate.py: expected -var name value triples, got {' '.join(lammps)}")
+    DECK_VARIABLES.update(zip(lammps[1::3], lammps[2::3]))
     out = Path(out_dir or REPO / f"build/examples/calibration-{mode}")
     out.mkdir(parents=True, exist_ok=True)
     build = Build.find()
