@@ -6,7 +6,7 @@ error describes its realization-to-realization spread, and sets the margins of t
 on a build whose arithmetic gives other trajectories (another instruction set, another
 sweep order). A physics check, not a timing.
 
-  /usr/bin/python3 bench/realizations.py [fig05|fig06|fig09|calibration ...] [-n 6]
+  /usr/bin/python3 bench/realizations.py [fig05|fig06|fig09|calibration|equipartition ...] [-n 6]
       [--workers 2] [--out DIR] [--vars "-var time 200"]
 
 Writes realizations.csv (one row per example, realization and statistic: value, quoted
@@ -25,7 +25,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
 
-from dpdrot import Build, read_csv  # noqa: E402
+from dpdrot import Build, block_average, read_ave_time, read_csv, run_deck  # noqa: E402
 from dpdrot.stats import mean_sem  # noqa: E402
 
 
@@ -87,12 +87,50 @@ def calibration_stats(path):
             if q in ("drag_ratio", "torque_ratio", "eta_s_rpf", "eta_s_le")}
 
 
+def equipartition_stats(path):
+    """test_shardlow_rot's equipartition deck at dt 0.005 and 0.01 (one rank: the sweep's
+    order, and so the trajectory, does not depend on the ranks): the four temperatures'
+    means and block errors."""
+    out = {}
+    for dt in (0.005, 0.01):
+        _, data = read_ave_time(path / f"temperatures_dt{dt}.txt")
+        skip = len(data) // 15                      # the first time unit, as the test
+        for k, name in enumerate(("T_sol", "T_sol_spin", "T_col", "T_col_spin")):
+            b = block_average(data[skip:, k + 1], 10)
+            out[f"{name}_dt{dt}"] = (b.mean, b.sem)
+    return out
+
+
+def run_equipartition(path, seed_args):
+    from dpdrot.decks import GROUP_TEMPERATURES, suspension
+    build = Build.find()
+    start = path.parent / "start.data"                # one start for every realization
+    if not start.exists():
+        run_deck(suspension(L=10, phi=0.2) + f"write_data {start} nocoeff\n", path.parent,
+                 build=build, name="in.start")
+    for dt in (0.005, 0.01):
+        deck = f"""include {REPO}/examples/common/suspension_init.lmp
+read_data {start}
+include {REPO}/potentials/suspension.lmp
+group sol type 1
+group col type 2
+fix s all shardlow/rot
+fix 1 all mvv/rot
+{GROUP_TEMPERATURES}fix t all ave/time 10 1 10 c_ts c_rs c_tc c_rc file temperatures_dt{dt}.txt
+timestep {dt}
+run {round(15 / dt)}
+"""
+        run_deck(deck, path, build=build, args=seed_args, name=f"in.dt{dt}")
+
+
 EXAMPLES = {"fig05": ("fig05-microstructure", fig05_vars, fig05_stats),
             "fig06": ("fig06-strings", seeds, fig06_stats),
             "fig09": ("fig09-migration", seeds, fig09_stats),
             # the seeds of the colloid decks (drag, torque, free colloids); the solvent
             # runs keep theirs
-            "calibration": ("calibration", seeds, calibration_stats)}
+            "calibration": ("calibration", seeds, calibration_stats),
+            # not an example: test_shardlow_rot's deck, run here directly
+            "equipartition": (None, lambda r: seeds(r)[:3], equipartition_stats)}
 
 
 def run_one(name, r, out, extra):
@@ -102,6 +140,10 @@ def run_one(name, r, out, extra):
     if done.exists():
         return path
     path.mkdir(parents=True, exist_ok=True)
+    if folder is None:
+        run_equipartition(path, variables(r))
+        done.write_text("equipartition\n")
+        return path
     env = dict(os.environ, DPDROT_OUT=str(path), OMP_NUM_THREADS="1")
     # on one rank, as the examples' tests run them
     cmd = ["bash", str(REPO / f"examples/{folder}/run.sh"), "quick", "1"]

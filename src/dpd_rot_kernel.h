@@ -16,6 +16,14 @@
 #include <cmath>
 #include <cstdint>
 
+// what the SIMD loops call must be inlined, or the loop is not vectorised (GCC's inliner
+// otherwise decides by the size of the function the loop ends up in)
+#if defined(__GNUC__)
+#define DPDROT_LANE_INLINE inline __attribute__((always_inline))
+#else
+#define DPDROT_LANE_INLINE inline
+#endif
+
 namespace DPDRot {
 
 // Conservative force law: none, standard DPD (eq 5), exponential colloid (eq 12).
@@ -143,7 +151,7 @@ struct PairResult {
   double energy;
 };
 
-template <Envelope ENV> inline void envelope(double wd, double s, double &f, double &f2)
+template <Envelope ENV> DPDROT_LANE_INLINE void envelope(double wd, double s, double &f, double &f2)
 {
   if (ENV == ENV_ONE) {
     f = wd;

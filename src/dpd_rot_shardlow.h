@@ -27,7 +27,7 @@ struct PairInertia {
 // e^(-x) - 1 for 0 <= x <= EXP_SERIES_MAX: its Taylor polynomial of degree 7 (relative
 // error < 1e-13), evaluated by Estrin's scheme for short dependency chains
 constexpr double EXP_SERIES_MAX = 0.0625;
-inline double exp_decay_series(double x)
+DPDROT_LANE_INLINE double exp_decay_series(double x)
 {
   constexpr double c2 = 1.0 / 2, c3 = 1.0 / 6, c4 = 1.0 / 24, c5 = 1.0 / 120, c6 = 1.0 / 720,
                    c7 = 1.0 / 5040;
@@ -46,7 +46,7 @@ inline double exp_decay_minus_one(double x)
 
 // sqrt((1 - e^(-2x)) / (2x)) for 0 <= x <= EXP_SERIES_MAX: its Taylor polynomial of
 // degree 7 (relative error < 2e-15)
-inline double noise_factor_series(double x)
+DPDROT_LANE_INLINE double noise_factor_series(double x)
 {
   constexpr double c1 = 1.0 / 2, c2 = 5.0 / 24, c3 = 1.0 / 16, c4 = 79.0 / 5760,
                    c5 = 3.0 / 1280, c6 = 71.0 / 193536, c7 = 113.0 / 1935360;
@@ -153,7 +153,7 @@ inline void apply_pair_update(const PairUpdate &pu, const double del[3], const d
 // degree 13 (truncation < 5e-18) by Estrin's scheme, and 2^(-k) built in the exponent
 // bits. Relative error within a few units in the last place; x is clamped at 700, where
 // e^(-x) < 1e-304 (so e^(-x) - 1 = -1 in double precision beyond, as the exact value).
-inline double exp_neg(double x)
+DPDROT_LANE_INLINE double exp_neg(double x)
 {
   constexpr double log2e = 1.4426950408889634, ln2_hi = 0.693147180369123816490,
                    ln2_lo = 1.90821492927058770002e-10, shift = 4503599627370496.0;    // 2^52
@@ -228,6 +228,23 @@ inline InertiaConstants inertia_constants(const PairInertia &m, bool shear, doub
   return k;
 }
 
+// write access to the constants of the lanes, through restrict pointers
+struct LaneConstants {
+  double *__restrict rcinv, *__restrict gammaC, *__restrict gammaS, *__restrict mu_par,
+      *__restrict inv_mu_par, *__restrict mu_rot, *__restrict amp_par, *__restrict amp_perp;
+  void set(size_t a, const ModeConstants &k, const InertiaConstants &m) const
+  {
+    rcinv[a] = k.rcinv;
+    gammaC[a] = k.gammaC;
+    gammaS[a] = k.gammaS;
+    amp_par[a] = k.amp_par;
+    amp_perp[a] = k.amp_perp;
+    mu_par[a] = m.mu_par;
+    inv_mu_par[a] = m.inv_mu_par;
+    mu_rot[a] = m.mu_rot;
+  }
+};
+
 struct UpdateLanes {
   // inputs: geometry, constants, unit normals (xi = 0 for a pair without shear)
   std::vector<double> dx, dy, dz, rsq;
@@ -243,16 +260,25 @@ struct UpdateLanes {
                     &decay_par, &decay_perp, &n0, &n1, &n2})
       if (v->size() < n) v->resize(n);
   }
+  LaneConstants constants()
+  {
+    return {rcinv.data(), gammaC.data(), gammaS.data(), mu_par.data(), inv_mu_par.data(),
+            mu_rot.data(), amp_par.data(), amp_perp.data()};
+  }
   void set_constants(size_t a, const ModeConstants &k, const InertiaConstants &m)
   {
-    rcinv[a] = k.rcinv;
-    gammaC[a] = k.gammaC;
-    gammaS[a] = k.gammaS;
-    amp_par[a] = k.amp_par;
-    amp_perp[a] = k.amp_perp;
-    mu_par[a] = m.mu_par;
-    inv_mu_par[a] = m.inv_mu_par;
-    mu_rot[a] = m.mu_rot;
+    constants().set(a, k, m);
+  }
+  void set(size_t a, const PairUpdate &in)
+  {
+    e0[a] = in.e[0];
+    e1[a] = in.e[1];
+    e2[a] = in.e[2];
+    decay_par[a] = in.decay_par;
+    decay_perp[a] = in.decay_perp;
+    n0[a] = in.noise[0];
+    n1[a] = in.noise[1];
+    n2[a] = in.noise[2];
   }
   void get(size_t a, PairUpdate &out) const
   {
@@ -270,7 +296,7 @@ struct UpdateLanes {
 // One mode on a lane, as pair_update_coefficients' mode(): x = k dt, the decay
 // (e^(-x) - 1)/mu and the noise amplitude (amp = sqrt(2 kT gamma dt)); both branches are
 // evaluated and one is kept, so that the loop has no branch
-inline void mode_lane(double x, double inv_mu, double amp_f, double kT, double &decay,
+DPDROT_LANE_INLINE void mode_lane(double x, double inv_mu, double amp_f, double kT, double &decay,
                       double &noise)
 {
   const bool series = x <= EXP_SERIES_MAX;

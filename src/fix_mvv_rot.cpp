@@ -245,6 +245,9 @@ void FixMVVRot::final_integrate()
   const double dtfrotate = dtf / inertia;
   const double dtcrotate = dtc / inertia;
 
+  // the state check of every atom folded into one flag (no call per atom); a flagged
+  // step finds the atom and stops with its message
+  bool suspect = false;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (correct) kick(v[i], dtc / rmass[i], fstore[i]);
@@ -258,8 +261,14 @@ void FixMVVRot::final_integrate()
       }
       copy3(fstore[i] + 3, torque[i]);
     }
-    check_state(i);
+    const double *const vi = v[i], *const wi = omega[i];
+    const double vsq = vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2];
+    // (a NaN fails the comparison)
+    suspect |= !(std::isfinite(wi[0] + wi[1] + wi[2]) && vsq <= runaway_vsq);
   }
+  if (suspect)
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) check_state(i);
   stored_step = update->ntimestep;
 }
 

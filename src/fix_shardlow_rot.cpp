@@ -30,6 +30,7 @@
 #include "fix_mvv_rot.h"
 
 #include "dpdrot_box.h"
+#include "dpdrot_rows.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -543,11 +544,10 @@ void FixShardlowRot::order_sweep(const std::vector<size_t> &order)
     for (int start = 0; start < SWEEP_STRIDE; start++)
       for (int m = start; m < n; m += SWEEP_STRIDE) out[k++] = first[m].k;
   }
-  {
-    std::vector<SweepPair> sorted(sweep.size());
-    for (size_t k = 0; k < sweep.size(); k++) sorted[k] = sweep[perm[k]];
-    sweep.swap(sorted);
-  }
+  // (into the buffer of the last build: no allocation, and no zeroing of a new vector)
+  sweep_sorted.resize(sweep.size());
+  for (size_t k = 0; k < sweep.size(); k++) sweep_sorted[k] = sweep[perm[k]];
+  sweep.swap(sweep_sorted);
   reach.resize(sweep.size());
   for (size_t k = 0; k < sweep.size(); k++)
     reach[k] = {sweep[k].i, sweep[k].j, sweep[k].cutsq};
@@ -659,59 +659,73 @@ void FixShardlowRot::post_run()
    noise are found once per step, where no pair waits for another's velocities */
 void FixShardlowRot::prepare_active(double dt)
 {
-  const double *const *const x = atom->x;
-  active.resize(sweep.size());
+  const double *const x = flat_rows(atom->x);
+  // the geometry goes straight into the lanes: every candidate writes its slot, the count
+  // advances only for pairs in range
+  lanes.resize(sweep.size());
+  active_k.resize(sweep.size());
+  double *__restrict dx = lanes.dx.data(), *__restrict dy = lanes.dy.data(),
+                     *__restrict dz = lanes.dz.data(), *__restrict rsq = lanes.rsq.data();
+  int *__restrict kidx = active_k.data();
   active_begin.assign(ncolours + 1, 0);
   int n = 0;
   for (int colour = 0; colour < ncolours; colour++) {
     for (int k = colour_begin[colour]; k < colour_begin[colour + 1]; k++) {
       const SweepReach &p = reach[k];
-      ActivePair &ap = active[n];
-      ap.k = k;
-      ap.del[0] = x[p.i][0] - x[p.j][0];
-      ap.del[1] = x[p.i][1] - x[p.j][1];
-      ap.del[2] = x[p.i][2] - x[p.j][2];
-      ap.rsq = ap.del[0] * ap.del[0] + ap.del[1] * ap.del[1] + ap.del[2] * ap.del[2];
-      n += (ap.rsq < p.cutsq) & (ap.rsq >= DPDRot::RSQ_MIN);
+      const double *const xi = x + 3 * p.i, *const xj = x + 3 * p.j;
+      const double d0 = xi[0] - xj[0], d1 = xi[1] - xj[1], d2 = xi[2] - xj[2];
+      const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+      dx[n] = d0;
+      dy[n] = d1;
+      dz[n] = d2;
+      rsq[n] = r2;
+      kidx[n] = k;
+      n += (r2 < p.cutsq) & (r2 >= DPDRot::RSQ_MIN);
     }
     active_begin[colour + 1] = n;
   }
 
   const double kT = pair_view.kT;
   const uint64_t step = static_cast<uint64_t>(update->ntimestep);
-  DPDRot::PairState ps;
-  // the scalar pass (pair_update_coefficients), for envelopes the lanes do not evaluate
-  auto exact = [&](const ActivePair &ap, const SweepPair &sp, DPDRot::PairUpdate &out) {
-    for (int d = 0; d < 3; d++) ps.del[d] = ap.del[d];
-    ps.rsq = ap.rsq;
-    ps.lam_ij = sp.lam_ij;
-    ps.lam_ji = 1.0 - sp.lam_ij;
-    DPDRot::dispatch_friction(sp.kind, [&](auto spec) {
-      using S = decltype(spec);
-      noise.draw<DPDRot::NOISE_GAUSSIAN, S::shear>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
-      DPDRot::pair_update_coefficients<S::env, S::shear>(*sp.coeffs, kT, dt, ps, sp.inertia, out);
-    });
-  };
   if (lanes_env == DPDRot::ENV_GENERAL) {
-    for (int a = 0; a < n; a++) exact(active[a], sweep[active[a].k], active[a].update);
+    // the scalar pass (pair_update_coefficients), for envelopes the lanes do not evaluate
+    DPDRot::PairState ps;
+    DPDRot::PairUpdate out{};
+    for (int a = 0; a < n; a++) {
+      const SweepPair &sp = sweep[kidx[a]];
+      ps.del[0] = dx[a];
+      ps.del[1] = dy[a];
+      ps.del[2] = dz[a];
+      ps.rsq = rsq[a];
+      ps.lam_ij = sp.lam_ij;
+      ps.lam_ji = 1.0 - sp.lam_ij;
+      DPDRot::dispatch_friction(sp.kind, [&](auto spec) {
+        using S = decltype(spec);
+        noise.draw<DPDRot::NOISE_GAUSSIAN, S::shear>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
+        DPDRot::pair_update_coefficients<S::env, S::shear>(*sp.coeffs, kT, dt, ps, sp.inertia, out);
+      });
+      lanes.set(a, out);
+    }
     return;
   }
 
-  // the coefficient pass on SIMD lanes: gather geometry, constants and noise, evaluate,
-  // scatter
-  lanes.resize(n);
+  // the coefficient pass on SIMD lanes: gather constants and tags (through local restrict
+  // pointers: a byte store could otherwise alias every vector's pointer), draw the noise,
+  // evaluate
   noise_lanes.resize(n);
-  for (int a = 0; a < n; a++) {
-    const ActivePair &ap = active[a];
-    const PrepPair &pp = prep[ap.k];
-    lanes.dx[a] = ap.del[0];
-    lanes.dy[a] = ap.del[1];
-    lanes.dz[a] = ap.del[2];
-    lanes.rsq[a] = ap.rsq;
-    lanes.set_constants(a, modes[pp.mode], pp.inertia);
-    noise_lanes.tag_i[a] = pp.tag_i;
-    noise_lanes.tag_j[a] = pp.tag_j;
-    noise_lanes.shear[a] = pp.shear;
+  {
+    const PrepPair *__restrict prep_k = prep.data();
+    const DPDRot::ModeConstants *__restrict mode_k = modes.data();
+    const DPDRot::LaneConstants constants = lanes.constants();
+    uint64_t *__restrict tag_i = noise_lanes.tag_i.data(), *__restrict tag_j = noise_lanes.tag_j.data();
+    uint8_t *__restrict shear = noise_lanes.shear.data();
+    for (int a = 0; a < n; a++) {
+      const PrepPair &pp = prep_k[kidx[a]];
+      constants.set(a, mode_k[pp.mode], pp.inertia);
+      tag_i[a] = pp.tag_i;
+      tag_j[a] = pp.tag_j;
+      shear[a] = pp.shear;
+    }
   }
   noise.gaussian_lanes(n, step, noise_lanes, lanes.xi_par.data(), lanes.xi0.data(),
                        lanes.xi1.data(), lanes.xi2.data());
@@ -720,7 +734,6 @@ void FixShardlowRot::prepare_active(double dt)
     case DPDRot::ENV_HALF: DPDRot::pair_update_lanes<DPDRot::ENV_HALF>(n, kT, dt, lanes); break;
     default: DPDRot::pair_update_lanes<DPDRot::ENV_QUARTER>(n, kT, dt, lanes); break;
   }
-  for (int a = 0; a < n; a++) lanes.get(a, active[a].update);
 }
 
 /* what the coefficient lanes read of each swept pair, compact and in sweep order (the
@@ -767,8 +780,8 @@ void FixShardlowRot::set_constants(double dt)
 template <bool GHOSTS, bool VREMAP, bool VIRIAL>
 void FixShardlowRot::sweep_colour(int colour, double dt)
 {
-  double **const v = atom->v;
-  double **const omega = atom->omega;
+  double *const v = flat_rows(atom->v);
+  double *const omega = flat_rows(atom->omega);
   const int *const mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double inv_dt = 1.0 / dt;
@@ -777,8 +790,8 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
   const int deform_bit = domain->deform_groupbit;
   // an owned copy changes in place; a ghost canonical copy collects its increment
   auto kick = [&](int c, const double *dvel, const double *dspin) {
-    double *vc = (!GHOSTS || c < nlocal) ? v[c] : &dv[3 * c];
-    double *wc = (!GHOSTS || c < nlocal) ? omega[c] : &dw[3 * c];
+    double *vc = (!GHOSTS || c < nlocal) ? v + 3 * c : &dv[3 * c];
+    double *wc = (!GHOSTS || c < nlocal) ? omega + 3 * c : &dw[3 * c];
     for (int d = 0; d < 3; d++) {
       vc[d] += dvel[d];
       wc[d] += dspin[d];
@@ -786,18 +799,19 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
   };
 
   double dvij[3], wi[3], wj[3], J[3];
+  DPDRot::PairUpdate pu;
   for (int a = active_begin[colour]; a < active_begin[colour + 1]; a++) {
-    const ActivePair &ap = active[a];
-    const SweepCore &sp = core[ap.k];
+    const SweepCore &sp = core[active_k[a]];
     const int ci = sp.ci, cj = sp.cj;
-    const double *const del = ap.del;
+    const double del[3] = {lanes.dx[a], lanes.dy[a], lanes.dz[a]};
+    lanes.get(a, pu);
 
     // ghost canonical copies carry the increments of this colour in dv, dw (owned ones
     // have zero there)
     for (int d = 0; d < 3; d++) {
-      dvij[d] = v[ci][d] - v[cj][d];
-      wi[d] = omega[ci][d];
-      wj[d] = omega[cj][d];
+      dvij[d] = v[3 * ci + d] - v[3 * cj + d];
+      wi[d] = omega[3 * ci + d];
+      wj[d] = omega[3 * cj + d];
       if (GHOSTS) {
         dvij[d] += dv[3 * ci + d] - dv[3 * cj + d];
         wi[d] += dw[3 * ci + d];
@@ -811,8 +825,8 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
     }
     const bool shear = sp.shear;
     const double lam_ij = sp.lam_ij, lam_ji = 1.0 - sp.lam_ij;
-    if (shear) DPDRot::apply_pair_update<true>(ap.update, del, dvij, wi, wj, lam_ij, lam_ji, J);
-    else DPDRot::apply_pair_update<false>(ap.update, del, dvij, wi, wj, lam_ij, lam_ji, J);
+    if (shear) DPDRot::apply_pair_update<true>(pu, del, dvij, wi, wj, lam_ij, lam_ji, J);
+    else DPDRot::apply_pair_update<false>(pu, del, dvij, wi, wj, lam_ij, lam_ji, J);
     const DPDRot::PairInertia &m = sp.inertia;
 
     double dvel_i[3] = {J[0] * m.inv_mi, J[1] * m.inv_mi, J[2] * m.inv_mi};

@@ -94,18 +94,14 @@ class FixShardlowRot : public Fix {
   class NeighList *list;
   bigint built_at;                // neighbor build the sweep list belongs to
   std::vector<SweepPair> sweep;
+  std::vector<SweepPair> sweep_sorted;    // order_sweep's buffer (the last build's list)
   std::vector<int> colour_begin;  // sweep[colour_begin[c] .. colour_begin[c+1])
   std::vector<SweepReach> reach;  // parallel to sweep
-  // a pair within its cutoff this step, with what its update needs besides the
-  // velocities (positions and noise stay fixed during the sweep)
-  struct ActivePair {
-    int k;    // index in sweep
-    double del[3], rsq;
-    DPDRot::PairUpdate update;
-  };
-  // this step's pairs in range, by colour: active[active_begin[c] .. active_begin[c+1]);
-  // found in a branch-free pass, so that no loop mispredicts on the skin shell
-  std::vector<ActivePair> active;
+  // this step's pairs in range, by colour: lanes [active_begin[c], active_begin[c+1]),
+  // each with its index in sweep (active_k), its geometry and its update coefficients
+  // (positions and noise stay fixed during the sweep); found in a branch-free pass, so
+  // that no loop mispredicts on the skin shell
+  std::vector<int> active_k;
   std::vector<int> active_begin;
   // what the coefficient lanes read (set_constants, at each build and time step): per
   // swept pair its tags, type pair and inertia terms, per type pair its mode constants;

@@ -12,6 +12,7 @@
 #include "pair_dpd_rot.h"
 
 #include "dpdrot_ev_dispatch.h"
+#include "dpdrot_rows.h"
 
 #include "atom.h"
 #include "force.h"
@@ -26,14 +27,11 @@ namespace LAMMPS_NS {
 template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int NOISE, int DISSIPATIVE, class Tally>
 void PairDPDRot::eval_range(int iifrom, int iito, double **f, double **torque, Tally &&tally)
 {
-  // LAMMPS's per-atom 3-vectors are contiguous rows: index them directly (as the OPT and
-  // OPENMP styles do) instead of through the row-pointer tables, one load fewer per access
-  auto rows = [](auto **a) { return a ? a[0] : nullptr; };
-  const double *const x = rows(atom->x);
-  const double *const v = rows(atom->v);
-  const double *const omega = rows(atom->omega);
-  double *const fj_rows = rows(f);
-  double *const tj_rows = rows(torque);
+  const double *const x = flat_rows(atom->x);
+  const double *const v = flat_rows(atom->v);
+  const double *const omega = flat_rows(atom->omega);
+  double *const fj_rows = flat_rows(f);
+  double *const tj_rows = flat_rows(torque);
   const double *const radius = atom->radius;
   const int *const type = atom->type;
   const tagint *const tag = atom->tag;

@@ -100,4 +100,8 @@ run {steps}
     print(f"\nMEASURED shardlow/rot dt={dt}:", {k: str(v) for k, v in T.items()})
     for key, stat in T.items():
         assert abs(stat.mean - 1.0) < 0.01 + 3 * stat.sem, (key, str(stat))
-    assert T["c_ts"].sem < 0.003 and T["c_tc"].sem < 0.012
+    # the power of the check: each error below 1.8 times its typical value over ten
+    # realizations (the 99.9 % point of a 10-block error; doc/benchmarks.md, "Realization
+    # spread of the equipartition test"): solvent 0.0011 and 0.0014, colloids 0.008 and
+    # 0.012 at dt 0.005 and 0.01
+    assert T["c_ts"].sem < 0.003 and T["c_tc"].sem < {0.005: 0.0145, 0.01: 0.022}[dt]
