@@ -11,7 +11,9 @@ processes. Medians and quartiles over the rounds.
   /usr/bin/python3 bench/production.py [BUILD ...] [--rounds 5] [--steps 2000] [--np 1]
       [--phi 0.1 0.3 0.5] [--L 10 20] [--out DIR] [--parallel]
 
-A build is a directory with dpdrotplugin.so and env.sh (default: build/). --steps is the
+Writes production-<date>-<time>.csv and summary-<date>-<time>.txt (with --parallel:
+production_parallel-..., summary_parallel-...) into --out. A build is a directory with
+dpdrotplugin.so and env.sh (default: build/). --steps is the
 length at L = 10; larger boxes run steps (10/L)^3 so that every timing is about as long.
 --parallel: each round and build runs one rank alone, two ranks, and two one-rank
 processes side by side (the machine's own two-core limit: two independent runs); it
@@ -21,6 +23,7 @@ and their cost (fix shardlow/rot's line in the log)."""
 import argparse
 import re
 import sys
+import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -115,8 +118,8 @@ def parallel(args, builds, states, deck, out, dt):
     lines += [f"  [{b}] = {build.path}" for b, build in enumerate(builds)]
     text = "\n".join(lines)
     print(text)
-    (out / "summary_parallel.txt").write_text(text + "\n")
-    with open(out / "production_parallel.csv", "w") as f:
+    (out / f"summary_parallel{args.stamp}.txt").write_text(text + "\n")
+    with open(out / f"production_parallel{args.stamp}.csv", "w") as f:
         f.write("phi,L,build,round,one_rank,two_ranks,side_by_side_each,exchanges_per_step,"
                 "us_per_exchange\n")
         for row in rows:
@@ -135,6 +138,8 @@ def main():
     ap.add_argument("--parallel", action="store_true",
                     help="one rank, two ranks and two one-rank runs side by side")
     args = ap.parse_args()
+    # each run keeps its own files (runs often share the folder, for its restarts)
+    args.stamp = time.strftime("-%Y%m%d-%H%M%S")
     out = Path(args.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
     builds = [Build(Path(b).resolve()) for b in args.builds]
@@ -168,8 +173,8 @@ def main():
     lines += [f"  [{b}] = {build.path}" for b, build in enumerate(builds)]
     text = "\n".join(lines)
     print(text)
-    (out / "summary.txt").write_text(text + "\n")
-    with open(out / "production.csv", "w") as f:
+    (out / f"summary{args.stamp}.txt").write_text(text + "\n")
+    with open(out / f"production{args.stamp}.csv", "w") as f:
         f.write("phi,L,build,round,time_units_per_s\n")
         for row in rows:
             f.write(",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in row) + "\n")
