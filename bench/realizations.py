@@ -25,7 +25,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
 
-from dpdrot import Build, block_average, read_ave_time, read_csv, run_deck  # noqa: E402
+from dpdrot import Build, block_average, read_ave_time, read_csv, rows_by, run_deck  # noqa: E402
 from dpdrot.stats import mean_sem  # noqa: E402
 
 
@@ -40,11 +40,6 @@ def fig05_vars(r):
     # (kept apart from the low-Pe replicas of other realizations)
     return [] if r == 0 else ["-var", "replica", str(3 * r + 1), str(3 * r + 2), str(3 * r + 3),
                               str(100 + r)]
-
-
-def rows_by(data, *keys):
-    return {tuple(data[k][n] if isinstance(data[k][n], str) else float(data[k][n]) for k in keys):
-            {name: column[n] for name, column in data.items()} for n in range(len(data[keys[0]]))}
 
 
 def fig05_stats(path):

@@ -55,7 +55,7 @@ void ComputePressureRotTypes::init()
   sources.init(style, true, true, DPDRotAsym::BYTYPE);
   if (!sources.any_source())
     error->all(FLERR, "Compute pressure/rot/types needs pair style dpd/rot");
-  const size_t n = static_cast<size_t>(DPDRotAsym::NTYPEROW) * (atom->ntypes + 1) * (atom->ntypes + 1);
+  const size_t n = DPDRotAsym::type_table_size(atom->ntypes);
   pair_part.assign(n, 0.0);
   fix_part.assign(n, 0.0);
   mine.assign(2 * n, 0.0);

@@ -109,7 +109,7 @@ void AsymSources::add_peratom(double *a, int npair) const
 
 void AsymSources::sum_by_type(double *pair_part, double *fix_part) const
 {
-  const size_t n = static_cast<size_t>(DPDRotAsym::NTYPEROW) * (atom->ntypes + 1) * (atom->ntypes + 1);
+  const size_t n = DPDRotAsym::type_table_size(atom->ntypes);
   std::fill_n(pair_part, n, 0.0);
   std::fill_n(fix_part, n, 0.0);
   for (auto p : pairs)

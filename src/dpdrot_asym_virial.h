@@ -22,6 +22,8 @@
 #ifndef LMP_DPDROT_ASYM_VIRIAL_H
 #define LMP_DPDROT_ASYM_VIRIAL_H
 
+#include <cstddef>
+
 namespace DPDRotAsym {
 
 constexpr int NASYM = 3;       // xy, xz, yz
@@ -37,6 +39,12 @@ enum Request { NONE = 0, GLOBAL = 1, PERATOM = 2, BYTYPE = 4 };
 // force, then that of its part normal to r (F - (F.r) r / r^2). Called once
 // per pair as Pair::ev_tally_xyz: without newton_pair a pair with a ghost counts half on
 // this rank, and each atom gets half of A.
+// values of a per-type-pair table: NTYPEROW per (ti, tj), ti and tj in 0..ntypes
+inline size_t type_table_size(int ntypes)
+{
+  return static_cast<size_t>(NTYPEROW) * (ntypes + 1) * (ntypes + 1);
+}
+
 struct Tally {
   double *global = nullptr;
   double *atom = nullptr;
@@ -45,6 +53,15 @@ struct Tally {
   int stride = 0;
 
   bool any() const { return global || atom || by_type; }
+
+  // tally the virial per type pair into table (sized and zeroed here)
+  template <class Table> void attach_by_type(Table &table, int ntypes, const int *atom_type)
+  {
+    table.assign(type_table_size(ntypes), 0.0);
+    by_type = table.data();
+    stride = ntypes + 1;
+    type = atom_type;
+  }
 
   void operator()(int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz,
                   double dx, double dy, double dz) const

@@ -261,10 +261,7 @@ void FixMVVRot::final_integrate()
       }
       copy3(fstore[i] + 3, torque[i]);
     }
-    const double *const vi = v[i], *const wi = omega[i];
-    const double vsq = vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2];
-    // (a NaN fails the comparison)
-    suspect |= !(std::isfinite(wi[0] + wi[1] + wi[2]) && vsq <= runaway_vsq);
+    suspect |= !state_ok(v[i], omega[i]);
   }
   if (suspect)
     for (int i = 0; i < nlocal; i++)
@@ -282,6 +279,7 @@ void FixMVVRot::check_state(int i) const
 {
   const double *v = atom->v[i];
   const double *w = atom->omega[i];
+  if (state_ok(v, w)) return;
   if (!std::isfinite(v[0] + v[1] + v[2] + w[0] + w[1] + w[2]))
     error->one(FLERR,
                "Fix mvv/rot: non-finite velocity or spin of atom {} at step {} "

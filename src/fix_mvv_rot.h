@@ -14,6 +14,7 @@ FixStyle(mvv/rot,FixMVVRot);
 
 #include "fix.h"
 
+#include <cmath>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -68,6 +69,12 @@ class FixMVVRot : public Fix {
   double **fstore;
 
   void check_state(int i) const;
+  // finite, and slower than the skin per step (a NaN fails the comparison)
+  bool state_ok(const double *v, const double *w) const
+  {
+    return std::isfinite(v[0] + v[1] + v[2] + w[0] + w[1] + w[2]) &&
+           v[0] * v[0] + v[1] * v[1] + v[2] * v[2] <= runaway_vsq;
+  }
 
   // the per-atom arrays both halves of the step use, and the number of local atoms
   struct LocalArrays {

@@ -567,12 +567,8 @@ void FixShardlowRot::virial_setup()
     std::fill(asym_virial, asym_virial + DPDRotAsym::NASYM, 0.0);
     asym.global = asym_virial;
   }
-  if (vflag_global && (request & DPDRotAsym::BYTYPE)) {
-    asym.stride = atom->ntypes + 1;
-    type_vir.assign(static_cast<size_t>(DPDRotAsym::NTYPEROW) * asym.stride * asym.stride, 0.0);
-    asym.by_type = type_vir.data();
-    asym.type = atom->type;
-  }
+  if (vflag_global && (request & DPDRotAsym::BYTYPE))
+    asym.attach_by_type(type_vir, atom->ntypes, atom->type);
   if (!vflag_atom) return;
   // Fix::v_setup sizes vatom for the owned atoms and zeroes those rows only
   if (maxvatom < atom->nmax) {

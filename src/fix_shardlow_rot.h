@@ -139,7 +139,7 @@ class FixShardlowRot : public Fix {
   // the ghost exchanges of this run (reported by post_run): wall time, steps swept
   double exchange_wall = 0.0;
   bigint exchange_steps = 0;
-  template <typename Comm> void exchange(Comm &&comm_call)
+  template <class Call> void exchange(Call &&comm_call)
   {
     const double start = platform::walltime();
     comm_call();

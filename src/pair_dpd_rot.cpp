@@ -105,12 +105,8 @@ DPDRotAsym::Tally PairDPDRot::asym_setup(int nthreads)
     std::fill(asym_virial, asym_virial + DPDRotAsym::NASYM, 0.0);
     t.global = asym_virial;
   }
-  if (vflag_global && (asym_request & DPDRotAsym::BYTYPE)) {
-    t.stride = atom->ntypes + 1;
-    type_vir.assign(static_cast<size_t>(DPDRotAsym::NTYPEROW) * t.stride * t.stride, 0.0);
-    t.by_type = type_vir.data();
-    t.type = atom->type;
-  }
+  if (vflag_global && (asym_request & DPDRotAsym::BYTYPE))
+    t.attach_by_type(type_vir, atom->ntypes, atom->type);
   if (vflag_atom && (asym_request & DPDRotAsym::PERATOM)) {
     const size_t nall = atom->nlocal + atom->nghost;
     const size_t rows = static_cast<size_t>(nthreads) * atom->nmax;

@@ -6,18 +6,9 @@ profiles)."""
 
 import numpy as np
 
-from dpdrot import read_csv
+from dpdrot import read_csv, rows_by
 
 from conftest import run_example
-
-
-def rows_by(data, *keys):
-    out = {}
-    for k in range(len(data[keys[0]])):
-        key = tuple(data[name][k] if isinstance(data[name][k], str) else float(data[name][k])
-                    for name in keys)
-        out[key] = {name: column[k] for name, column in data.items()}
-    return out
 
 
 def test_fig05_compressional_accumulation_grows_with_pe(build, tmp_path):

@@ -12,7 +12,7 @@
 from .runner import Build, LammpsError, run_deck  # noqa: F401
 from .readers import (loop_times, parse_thermo, read_ave_chunk, read_ave_time,  # noqa: F401
                       read_csv, read_dump_box, read_dump_cells, read_dump_frames,
-                      read_last_dump, read_pair_table)
+                      read_last_dump, read_pair_table, rows_by)
 from .stats import (BlockStats, block_average, cautious_mean, combine_replicas, correlated_mean,  # noqa: F401
                     diffusion_coefficient, mean_sem, msd_multi_origin, ratio_error)
 from .structure import rdf  # noqa: F401

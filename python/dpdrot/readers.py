@@ -173,3 +173,14 @@ def read_csv(path):
         except ValueError:
             out[name] = np.array(column)
     return out
+
+
+def rows_by(data, *keys):
+    """The rows of read_csv's columns keyed by the values of the named columns: {(value,
+    ...): {column: value}} (numeric keys as floats)."""
+    out = {}
+    for k in range(len(data[keys[0]])):
+        key = tuple(data[name][k] if isinstance(data[name][k], str) else float(data[name][k])
+                    for name in keys)
+        out[key] = {name: column[k] for name, column in data.items()}
+    return out
