@@ -162,8 +162,9 @@ void FixShardlowRot::init()
     error->all(FLERR, "Fix shardlow/rot on several MPI ranks needs neighbor style bin "
                "(a list with ghost pairs); multi and nsq work on one rank");
   // several ranks: each pair once, also between ghosts (half list, newton off, with
-  // ghost neighbors); one rank: the ordinary half list, shared with the pair style
+  // ghost neighbors); one rank: the pair style's half list (its own, or LAMMPS's shared)
   if (ghost_pairs) neighbor->add_request(this, NeighConst::REQ_GHOST | NeighConst::REQ_NEWTON_OFF);
+  else if (pair->own_neighbor_list()) list = pair->own_neighbor_list();
   else neighbor->add_request(this);
   cell_min = force->pair->cutforce + neighbor->skin;
 

@@ -22,6 +22,7 @@
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
+#include "my_page.h"
 #include "neighbor.h"
 #include "update.h"
 
@@ -60,6 +61,7 @@ PairDPDRot::PairDPDRot(LAMMPS *lmp) :
 PairDPDRot::~PairDPDRot()
 {
   if (copymode) return;
+  delete own_list;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -77,6 +79,7 @@ PairDPDRot::~PairDPDRot()
 void PairDPDRot::compute(int eflag, int vflag)
 {
   if (!box_checked || domain->box_change) check_periodic_images();
+  refresh_own_list();
   ev_init(eflag, vflag);
   double **f = atom->f;
   double **torque = atom->torque;
@@ -159,7 +162,7 @@ void PairDPDRot::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style dpd/rot T cutoff seed [noise gaussian|uniform]
+   pair_style dpd/rot T cutoff seed [noise gaussian|uniform] [neigh own|lammps]
 ------------------------------------------------------------------------- */
 
 void PairDPDRot::settings(int narg, char **arg)
@@ -175,6 +178,7 @@ void PairDPDRot::settings(int narg, char **arg)
   if (seed <= 0) error->all(FLERR, "Pair style dpd/rot seed {} must be a positive integer", arg[2]);
 
   noise_kind = DPDRot::NOISE_GAUSSIAN;
+  neigh_own = true;
   int iarg = 3;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "noise") == 0) {
@@ -183,6 +187,14 @@ void PairDPDRot::settings(int narg, char **arg)
       else if (strcmp(arg[iarg + 1], "uniform") == 0) noise_kind = DPDRot::NOISE_UNIFORM;
       else
         error->all(FLERR, "Unknown pair_style dpd/rot noise kind {}: use gaussian or uniform",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "neigh") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style dpd/rot neigh", error);
+      if (strcmp(arg[iarg + 1], "own") == 0) neigh_own = true;
+      else if (strcmp(arg[iarg + 1], "lammps") == 0) neigh_own = false;
+      else
+        error->all(FLERR, "Unknown pair_style dpd/rot neigh choice {}: use own or lammps",
                    arg[iarg + 1]);
       iarg += 2;
     } else {
@@ -268,13 +280,93 @@ void PairDPDRot::init_style()
     if (force->special_lj[k] != 0.0 && force->special_lj[k] != 1.0)
       error->all(FLERR, "Pair style dpd/rot supports special_bonds lj factors of 0 or 1 only, "
                         "got {}", force->special_lj[k]);
-  neighbor->add_request(this);
+  // the own list where the scene allows it, else LAMMPS's
+  std::string why;
+  own_list_active = neigh_own && own_list_possible(why);
+  if (neigh_own && !own_list_active && comm->me == 0)
+    utils::logmesg(lmp, "Pair dpd/rot: LAMMPS's neighbor list ({})\n", why);
+  if (own_list_active) {
+    if (!own_list || own_list->pgsize != neighbor->pgsize || own_list->oneatom != neighbor->oneatom) {
+      delete own_list;
+      own_list = new NeighList(lmp);
+      own_list->setup_pages(neighbor->pgsize, neighbor->oneatom);
+    }
+    list = own_list;
+    own_list_build = -1;
+  } else {
+    neighbor->add_request(this);
+  }
   box_checked = false;
   // computes pressure/rot and stress/rot/atom, initialised after this, renew theirs
   asym_request = DPDRotAsym::NONE;
   // full dynamics unless a fix shardlow/rot, initialised after this, takes the friction
   // and noise over (use_conservative_only)
   conservative_only = false;
+}
+
+/* ----------------------------------------------------------------------
+   the own list replaces LAMMPS's half list (newton on) for this style alone: atomic
+   systems without neighbor exclusions, the style not inside hybrid, forces computed
+------------------------------------------------------------------------- */
+
+bool PairDPDRot::own_list_possible(std::string &why) const
+{
+  if (force->pair != this) why = "inside pair_style hybrid";
+  else if (!force->newton_pair) why = "newton_pair off";
+  else if (atom->molecular != Atom::ATOMIC) why = "a molecular system";
+  else if (neighbor->nex_type || neighbor->nex_group || neighbor->nex_mol)
+    why = "neigh_modify exclude";
+  else if (neighbor->includegroup) why = "neigh_modify include";
+  else if (!compute_flag) why = "pair_modify compute no";
+  else if (utils::strmatch(update->integrate_style, "^respa")) why = "run_style respa";
+  return why.empty();
+}
+
+/* ----------------------------------------------------------------------
+   after each neighbor build: the half list from per-type cells, each pair within
+   its type pair's cutoff + skin once (as LAMMPS's half/bin/newton list)
+------------------------------------------------------------------------- */
+
+void PairDPDRot::refresh_own_list()
+{
+  if (!own_list_active || own_list_build == neighbor->ncalls) return;
+  own_list_build = neighbor->ncalls;
+  const int ntypes = atom->ntypes;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const double skin = neighbor->skin;
+  std::vector<double> range_sq((ntypes + 1) * (ntypes + 1), 0.0);
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++)
+      if (cutsq[i][j] > 0.0) {
+        const double r = std::sqrt(cutsq[i][j]) + skin;
+        range_sq[i * (ntypes + 1) + j] = r * r;
+      }
+  DPDRot::TypeCells::Geometry geometry{domain->triclinic != 0,
+                                       {domain->boxlo[0], domain->boxlo[1], domain->boxlo[2]},
+                                       {domain->prd[0], domain->prd[1], domain->prd[2]}};
+  cells.setup(ntypes, range_sq.data(), geometry);
+  const double *const x = flat_rows(atom->x);
+  cells.bin(x, atom->type, nall);
+
+  NeighList *l = own_list;
+  l->grow(nlocal, nall);
+  MyPage<int> *const page = l->ipage;
+  page->reset();
+  for (int i = 0; i < nlocal; i++) {
+    int *const out = page->vget();
+    const int n = cells.neighbors(i, x, atom->type, atom->tag, nlocal, out, l->oneatom);
+    if (n < 0)
+      error->one(FLERR, "Pair dpd/rot: more than {} neighbors of atom {}: boost neigh_modify one",
+                 l->oneatom, atom->tag[i]);
+    l->ilist[i] = i;
+    l->numneigh[i] = n;
+    l->firstneigh[i] = out;
+    page->vgot(n);
+    if (page->status()) error->one(FLERR, "Pair dpd/rot: neighbor list overflow, boost neigh_modify one");
+  }
+  l->inum = nlocal;
+  l->gnum = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -470,6 +562,9 @@ void *PairDPDRot::extract(const char *str, int &dim)
 
 double PairDPDRot::memory_usage()
 {
-  return Pair::memory_usage() +
-         static_cast<double>(asym_vatom.capacity() + type_vir.capacity()) * sizeof(double);
+  double bytes = Pair::memory_usage() +
+      static_cast<double>(asym_vatom.capacity() + type_vir.capacity()) * sizeof(double) +
+      static_cast<double>(cells.memory_bytes());
+  if (own_list_active) bytes += own_list->memory_usage();
+  return bytes;
 }

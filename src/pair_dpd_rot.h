@@ -17,7 +17,9 @@ PairStyle(dpd/rot,PairDPDRot);
 #include "dpd_rot_kernel.h"
 #include "dpd_rot_noise.h"
 #include "dpdrot_asym_virial.h"
+#include "dpdrot_cells.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -73,6 +75,9 @@ class PairDPDRot : public Pair {
     DPDRot::Kind kind(int itype, int jtype) const { return kinds[itype * stride + jtype]; }
   };
   View view() const;
+  // this style's own half list (per-type cells, dpdrot_cells.h), refreshed by compute()
+  // after every neighbor build; nullptr where the style uses LAMMPS's list (init_style)
+  class NeighList *own_neighbor_list() const { return own_list_active ? own_list : nullptr; }
 
   // The contract with computes pressure/rot and stress/rot/atom, the stress of noncentral
   // forces: their init() asks for the antisymmetric part A of the virial
@@ -108,6 +113,16 @@ class PairDPDRot : public Pair {
 
   bool box_checked;
   bool conservative_only = false;    // fix shardlow/rot handles friction and noise
+
+  // the neighbor list: own per-type cells (neigh own, the default, where the scene
+  // allows: init_style) or LAMMPS's (neigh lammps)
+  bool neigh_own = true;
+  bool own_list_active = false;
+  class NeighList *own_list = nullptr;
+  bigint own_list_build = -1;    // neighbor->ncalls of the build the own list belongs to
+  DPDRot::TypeCells cells;
+  bool own_list_possible(std::string &why) const;
+  void refresh_own_list();
 
   int asym_request = DPDRotAsym::NONE;
   double asym_virial[DPDRotAsym::NASYM] = {0.0, 0.0, 0.0};

@@ -234,3 +234,46 @@ run 0
         assert after["PotEng"][0] == 0.0 and after["c_tqmax[1]"][0] > 0.0
     else:
         assert after["PotEng"][0] == before["PotEng"][0] and after["c_tqmax[1]"][0] == 0.0
+
+
+def forces_after_run0(build, deck, tmp_path, nprocs=1):
+    """Per-atom forces and torques (id-sorted) and the thermo row of a run 0."""
+    proc = run_deck(deck + """
+dump f all custom 1 forces.dump id fx fy fz tqx tqy tqz
+dump_modify f sort id format float %.17g
+thermo_style custom step pe press pxy pxz pyz
+thermo_modify format float %.17g
+run 0
+""", tmp_path, nprocs=nprocs)
+    return read_last_dump(tmp_path / "forces.dump"), parse_thermo(proc.stdout)[-1]
+
+
+OWN_LIST_SCENES = {
+    # the half stencil (orthogonal box), the tag-parity rules (tilted box), two ranks
+    "orthogonal": ("", 1),
+    "tilted": ("change_box all triclinic\nchange_box all xy final 2.1 xz final -1.3 remap\n", 1),
+    "mpi2": ("", 2),
+    "mpi2_tilted": ("change_box all triclinic\nchange_box all xy final 2.1 remap\n", 2),
+}
+
+
+@pytest.mark.parametrize("scene", sorted(OWN_LIST_SCENES))
+def test_own_neighbor_list_matches_lammps_list(build, tmp_path, mixture_data, scene):
+    """pair_style dpd/rot's own per-type cell list (the default) gives the forces, torques,
+    energy and stress of LAMMPS's list (neigh lammps): every pair within range once.
+    The full dynamics (friction and noise) at a step with velocities, so that a missing or
+    doubled pair shows in every kind of term."""
+    box, nprocs = OWN_LIST_SCENES[scene]
+    deck = from_data(build.plugin, mixture_data) + box
+    lammps = deck.replace("pair_style dpd/rot 1 1.0 34387", "pair_style dpd/rot 1 1.0 34387 neigh lammps")
+    assert lammps != deck
+    own, own_th = forces_after_run0(build, deck, tmp_path / "own", nprocs)
+    ref, ref_th = forces_after_run0(build, lammps, tmp_path / "lammps", nprocs)
+    assert np.array_equal(own[:, 0], ref[:, 0])
+    scale = np.abs(ref[:, 1:]).max()
+    diff = np.abs(own[:, 1:] - ref[:, 1:]).max()
+    print(f"\nMEASURED {scene}: largest force/torque difference {diff:.2e} of {scale:.2e}")
+    # summation order only: round-off of the largest forces
+    assert diff < 1e-11 * scale, diff
+    for key in ("PotEng", "Press", "Pxy", "Pxz", "Pyz"):
+        assert np.allclose(own_th[key], ref_th[key], rtol=1e-11, atol=1e-11), key
