@@ -108,12 +108,16 @@ class TypeCells {
     }
   }
 
-  // The neighbors j of owned atom i in the half list (each pair once): written to out,
-  // at most cap of them. Returns their number, or -1 if more than cap.
-  // x flat rows, tag the atom IDs (triclinic boxes only), nlocal the owned atoms.
+  // The neighbors j of atom i: written to out, at most cap of them. Returns their
+  // number, or -1 if more than cap. x flat rows, tag the atom IDs (triclinic boxes only),
+  // nlocal the owned atoms.
+  // ALL_COPIES false: i owned, the half list of LAMMPS with newton on (each pair once
+  // among all ranks). ALL_COPIES true: i any copy, owned or ghost, and each pair of two
+  // copies once (as LAMMPS's half list of ghosts with newton off): the upper half of the
+  // stencil and, within a cell, the later copies, in any box.
   // The cells searched are those within range of i itself (not of i's cell): row by
   // row of the target grid, each row's x span cut to the sphere.
-  template <class Tag>
+  template <bool ALL_COPIES = false, class Tag>
   int neighbors(int i, const double *x, const int *type, const Tag *tag, int nlocal, int *out,
                 int cap) const
   {
@@ -127,8 +131,8 @@ class TypeCells {
       const Grid &g = grids[b];
       const double rmax = rsq[a * stride + b];
       const double r = std::sqrt(rmax);
-      const bool half = a == b && !geo.triclinic;
-      const bool tri = a == b && geo.triclinic;
+      const bool half = a == b && (ALL_COPIES || !geo.triclinic);
+      const bool tri = a == b && geo.triclinic && !ALL_COPIES;
       // i in b's grid, in cells (unclamped: i may lie outside the b atoms' extent)
       double u[3];
       int q[3];
@@ -174,13 +178,13 @@ class TypeCells {
       }
       if (!half) continue;
       // the own cell: the atoms after i (owned ones of higher index, then ghosts), a
-      // ghost only if it lies above i
+      // ghost only if it lies above i (every later copy for ALL_COPIES)
       const int last = cell_start[cell_of[i] + 1];
       if (n + (last - slot[i] - 1) > cap) return -1;
       for (int s = slot[i] + 1; s < last; s++) {
         const double *xj = xs + 3 * s;
         const int j = js[s];
-        const bool below = j >= nlocal &&
+        const bool below = !ALL_COPIES && j >= nlocal &&
             (xj[2] < xi[2] || (xj[2] == xi[2] && (xj[1] < xi[1] || (xj[1] == xi[1] && xj[0] < xi[0]))));
         const double d0 = xi[0] - xj[0], d1 = xi[1] - xj[1], d2 = xi[2] - xj[2];
         out[n] = j;

@@ -157,14 +157,19 @@ void FixShardlowRot::init()
   if (ghost_pairs && comm->style != Comm::BRICK)
     error->all(FLERR, "Fix shardlow/rot on several MPI ranks needs comm_style brick "
                "(a processor grid), not comm_style tiled");
-  // LAMMPS builds lists with ghost pairs only from standard bins
-  if (ghost_pairs && neighbor->style != Neighbor::BIN)
-    error->all(FLERR, "Fix shardlow/rot on several MPI ranks needs neighbor style bin "
-               "(a list with ghost pairs); multi and nsq work on one rank");
-  // several ranks: each pair once, also between ghosts (half list, newton off, with
-  // ghost neighbors); one rank: the pair style's half list (its own, or LAMMPS's shared)
-  if (ghost_pairs) neighbor->add_request(this, NeighConst::REQ_GHOST | NeighConst::REQ_NEWTON_OFF);
-  else if (pair->own_neighbor_list()) list = pair->own_neighbor_list();
+  // one rank: the pair style's half list (its own, or LAMMPS's shared); several ranks:
+  // each pair once, also between ghosts, from the pair style's cells where it has its own
+  // list, else LAMMPS's half list with ghost neighbors (newton off: j > i), which LAMMPS
+  // builds only from standard bins
+  own_pairs = pair->own_neighbor_list() != nullptr;
+  list = nullptr;
+  if (ghost_pairs && own_pairs) pair->request_ghost_pairs();
+  else if (ghost_pairs) {
+    if (neighbor->style != Neighbor::BIN)
+      error->all(FLERR, "Fix shardlow/rot on several MPI ranks needs neighbor style bin "
+                 "(a list with ghost pairs) where pair_style dpd/rot uses LAMMPS's list");
+    neighbor->add_request(this, NeighConst::REQ_GHOST | NeighConst::REQ_NEWTON_OFF);
+  } else if (own_pairs) list = pair->own_neighbor_list();
   else neighbor->add_request(this);
   cell_min = force->pair->cutforce + neighbor->skin;
 
@@ -329,6 +334,7 @@ void FixShardlowRot::check_setup()
    skin), each once, with the cell of its midpoint, ordered by colour, cell, tags */
 void FixShardlowRot::build_sweep()
 {
+  if (ghost_pairs && own_pairs) list = pair->ghost_neighbor_list();
   check_setup();
   index_atoms();
   std::vector<size_t> order;    // of each pair: colour, then cell (then the two tags)
@@ -448,9 +454,12 @@ void FixShardlowRot::collect_pairs(std::vector<size_t> &order)
     for (int jj = 0; jj < list->numneigh[i0]; jj++) {
       const int j0 = jlist[jj] & NEIGHMASK;
       if (!(mask[j0] & groupbit)) continue;
-      // the ghost list holds each pair once with j > i; the half list of one rank too,
-      // except that without newton a pair across the boundary appears from both sides
-      if (ghost_pairs ? j0 <= i0 : (!newton_pair && j0 >= nlocal && tag[j0] < tag[i0])) continue;
+      // LAMMPS's ghost list holds each pair once with j > i, the pair style's in either
+      // order; the half list of one rank too, except that without newton a pair across
+      // the boundary appears from both sides
+      if (ghost_pairs ? (!own_pairs && j0 <= i0)
+                      : (!newton_pair && j0 >= nlocal && tag[j0] < tag[i0]))
+        continue;
       const DPDRot::Kind kind = pair_view.kind(type[i0], type[j0]);
       const DPDRot::PairCoeffs &c = pair_view.coeff(type[i0], type[j0]);
       if (c.gammaC <= 0.0 && !kind.shear) continue;

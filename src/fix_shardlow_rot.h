@@ -92,6 +92,7 @@ class FixShardlowRot : public Fix {
   std::vector<std::pair<int, int>> spin_owners;
   PairDPDRot::View pair_view;     // coefficients, kT, seed of the pair style (init)
   class NeighList *list;
+  bool own_pairs = false;         // the pairs come from pair_style dpd/rot's own cells
   bigint built_at;                // neighbor build the sweep list belongs to
   std::vector<SweepPair> sweep;
   std::vector<SweepPair> sweep_sorted;    // order_sweep's buffer (the last build's list)

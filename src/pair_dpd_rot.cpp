@@ -62,6 +62,7 @@ PairDPDRot::~PairDPDRot()
 {
   if (copymode) return;
   delete own_list;
+  delete own_ghost_list;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -293,6 +294,7 @@ void PairDPDRot::init_style()
     }
     list = own_list;
     own_list_build = -1;
+    ghost_pairs_requested = false;
   } else {
     neighbor->add_request(this);
   }
@@ -346,16 +348,34 @@ void PairDPDRot::refresh_own_list()
                                        {domain->boxlo[0], domain->boxlo[1], domain->boxlo[2]},
                                        {domain->prd[0], domain->prd[1], domain->prd[2]}};
   cells.setup(ntypes, range_sq.data(), geometry);
-  const double *const x = flat_rows(atom->x);
-  cells.bin(x, atom->type, nall);
+  cells.bin(flat_rows(atom->x), atom->type, nall);
 
-  NeighList *l = own_list;
-  l->grow(nlocal, nall);
+  fill_list(own_list, nlocal, false);
+  if (!ghost_pairs_requested) return;
+  if (!own_ghost_list || own_ghost_list->pgsize != neighbor->pgsize ||
+      own_ghost_list->oneatom != neighbor->oneatom) {
+    delete own_ghost_list;
+    own_ghost_list = new NeighList(lmp);
+    own_ghost_list->ghost = 1;    // rows for every copy (NeighList::grow)
+    own_ghost_list->setup_pages(neighbor->pgsize, neighbor->oneatom);
+  }
+  fill_list(own_ghost_list, nall, true);
+}
+
+/* the rows of atoms [0, nrows) of list l from the cells: the half list of the owned atoms,
+   or (all_copies) every pair of two copies once */
+void PairDPDRot::fill_list(NeighList *l, int nrows, bool all_copies)
+{
+  const int nlocal = atom->nlocal;
+  const double *const x = flat_rows(atom->x);
+  l->grow(nlocal, nlocal + atom->nghost);
   MyPage<int> *const page = l->ipage;
   page->reset();
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = 0; i < nrows; i++) {
     int *const out = page->vget();
-    const int n = cells.neighbors(i, x, atom->type, atom->tag, nlocal, out, l->oneatom);
+    const int n = all_copies
+        ? cells.neighbors<true>(i, x, atom->type, atom->tag, nlocal, out, l->oneatom)
+        : cells.neighbors<false>(i, x, atom->type, atom->tag, nlocal, out, l->oneatom);
     if (n < 0)
       error->one(FLERR, "Pair dpd/rot: more than {} neighbors of atom {}: boost neigh_modify one",
                  l->oneatom, atom->tag[i]);
@@ -365,8 +385,8 @@ void PairDPDRot::refresh_own_list()
     page->vgot(n);
     if (page->status()) error->one(FLERR, "Pair dpd/rot: neighbor list overflow, boost neigh_modify one");
   }
-  l->inum = nlocal;
-  l->gnum = 0;
+  l->inum = std::min(nrows, nlocal);
+  l->gnum = nrows - l->inum;
 }
 
 /* ----------------------------------------------------------------------
@@ -566,5 +586,6 @@ double PairDPDRot::memory_usage()
       static_cast<double>(asym_vatom.capacity() + type_vir.capacity()) * sizeof(double) +
       static_cast<double>(cells.memory_bytes());
   if (own_list_active) bytes += own_list->memory_usage();
+  if (own_list_active && own_ghost_list) bytes += own_ghost_list->memory_usage();
   return bytes;
 }

@@ -78,6 +78,11 @@ class PairDPDRot : public Pair {
   // this style's own half list (per-type cells, dpdrot_cells.h), refreshed by compute()
   // after every neighbor build; nullptr where the style uses LAMMPS's list (init_style)
   class NeighList *own_neighbor_list() const { return own_list_active ? own_list : nullptr; }
+  // with the own list, fix shardlow/rot on several ranks asks (in its init) for a second
+  // one from the same cells: every pair of two copies, owned or ghost, once, in either
+  // order (ghost_neighbor_list(), refreshed with the half list)
+  void request_ghost_pairs() { ghost_pairs_requested = true; }
+  class NeighList *ghost_neighbor_list() const { return ghost_pairs_requested ? own_ghost_list : nullptr; }
 
   // The contract with computes pressure/rot and stress/rot/atom, the stress of noncentral
   // forces: their init() asks for the antisymmetric part A of the virial
@@ -119,10 +124,13 @@ class PairDPDRot : public Pair {
   bool neigh_own = true;
   bool own_list_active = false;
   class NeighList *own_list = nullptr;
+  bool ghost_pairs_requested = false;
+  class NeighList *own_ghost_list = nullptr;
   bigint own_list_build = -1;    // neighbor->ncalls of the build the own list belongs to
   DPDRot::TypeCells cells;
   bool own_list_possible(std::string &why) const;
   void refresh_own_list();
+  void fill_list(class NeighList *l, int nrows, bool all_copies);
 
   int asym_request = DPDRotAsym::NONE;
   double asym_virial[DPDRotAsym::NASYM] = {0.0, 0.0, 0.0};

@@ -160,3 +160,44 @@ TEST(Cells, OverflowIsReported)
     overflow = cells.neighbors(i, s.x.data(), s.type.data(), s.tag.data(), s.nlocal, out, 4) < 0;
   EXPECT_TRUE(overflow);
 }
+
+// every pair of two copies (owned or ghost) within range exactly once, from either side
+void check_all_copies(const System &s, const double range[3][3], bool triclinic, double L)
+{
+  const int nall = static_cast<int>(s.type.size());
+  std::vector<double> rsq(9, 0.0);
+  for (int a = 1; a <= 2; a++)
+    for (int b = 1; b <= 2; b++) rsq[a * 3 + b] = range[a][b] * range[a][b];
+  TypeCells cells;
+  cells.setup(2, rsq.data(), TypeCells::Geometry{triclinic, {0.0, 0.0, 0.0}, {L, L, L}});
+  cells.bin(s.x.data(), s.type.data(), nall);
+  std::vector<int> seen(static_cast<size_t>(nall) * nall, 0);
+  std::vector<int> out(8192);
+  for (int i = 0; i < nall; i++) {
+    const int n = cells.neighbors<true>(i, s.x.data(), s.type.data(), s.tag.data(), s.nlocal,
+                                        out.data(), static_cast<int>(out.size()));
+    ASSERT_GE(n, 0);
+    for (int k = 0; k < n; k++) {
+      const int j = out[k];
+      ASSERT_NE(j, i);
+      seen[static_cast<size_t>(std::min(i, j)) * nall + std::max(i, j)]++;
+    }
+  }
+  int wrong = 0, pairs = 0;
+  for (int i = 0; i < nall; i++)
+    for (int j = i + 1; j < nall; j++) {
+      double r2 = 0.0;
+      for (int d = 0; d < 3; d++) r2 += (s.x[3 * i + d] - s.x[3 * j + d]) * (s.x[3 * i + d] - s.x[3 * j + d]);
+      const int want = r2 <= rsq[s.type[i] * 3 + s.type[j]] ? 1 : 0;
+      pairs += want;
+      wrong += seen[static_cast<size_t>(i) * nall + j] != want;
+    }
+  EXPECT_GT(pairs, 0);
+  EXPECT_EQ(wrong, 0);
+}
+
+TEST(Cells, AllCopiesEachPairOnce)
+{
+  check_all_copies(make_system(600, 6.0, 0.0, 2.7, 0.1, 21), SUSPENSION, false, 6.0);
+  check_all_copies(make_system(600, 6.0, 1.7, 2.7, 0.1, 22), SUSPENSION, true, 6.0);
+}

@@ -181,8 +181,9 @@ CASES = [
      "1 (nve/sphere)"),
     ("shardlow_respa", ROT_OK + "run_style respa 2 2\nfix s all shardlow/rot\n"
      "fix 1 all nve/sphere\n", "Fix shardlow/rot does not support run_style respa"),
-    ("shardlow_multi_neighbor_on_ranks", ROT_OK + "neighbor 0.3 multi\nfix s all shardlow/rot\n"
-     "fix 1 all nve/sphere\n", "needs neighbor style bin", 2),
+    ("shardlow_multi_neighbor_on_ranks", SPHERE + "pair_style dpd/rot 1.0 1.0 1 neigh lammps\n"
+     + ROT_COEFF + "neighbor 0.3 multi\nfix s all shardlow/rot\nfix 1 all nve/sphere\n",
+     "needs neighbor style bin", 2),
     ("shardlow_tiled_on_ranks", ROT_OK + "comm_style tiled\nfix s all shardlow/rot\n"
      "fix 1 all nve/sphere\n", "needs comm_style brick", 2),
     ("shardlow_box_too_small", box(L=2.5) + ROT + ROT_COEFF + "fix s all shardlow/rot\n"
