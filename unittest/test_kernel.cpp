@@ -689,7 +689,7 @@ TEST(Lanes, ExpNegMatchesExp)
 }
 
 // The noise lanes give the very numbers of draw(): both tag orders, 64-bit tags, steps
-// beyond 2^32, pairs with and without shear, the rejection path included (about 5 % of
+// beyond 2^32, pairs with and without shear, the rejection path included (about 10.6 % of
 // the pairs of 4 words).
 TEST(Lanes, GaussianLanesMatchDraw)
 {
