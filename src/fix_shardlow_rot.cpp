@@ -613,24 +613,28 @@ void FixShardlowRot::initial_integrate(int vflag)
     dv.assign(3 * atom->nmax, 0.0);
     dw.assign(3 * atom->nmax, 0.0);
   }
-  prepare_active(dt);
   // a scene pays only for what it uses: one rank has no ghost canonical copies, a
   // box at rest no image velocities, most steps no virial
   using Sweep = void (FixShardlowRot::*)(int, double);
   static constexpr Sweep sweeps[8] = {
-      &FixShardlowRot::sweep_colour<false, false, false>,
-      &FixShardlowRot::sweep_colour<false, false, true>,
-      &FixShardlowRot::sweep_colour<false, true, false>,
-      &FixShardlowRot::sweep_colour<false, true, true>,
-      &FixShardlowRot::sweep_colour<true, false, false>,
-      &FixShardlowRot::sweep_colour<true, false, true>,
-      &FixShardlowRot::sweep_colour<true, true, false>,
-      &FixShardlowRot::sweep_colour<true, true, true>};
+      &FixShardlowRot::sweep_block<false, false, false>,
+      &FixShardlowRot::sweep_block<false, false, true>,
+      &FixShardlowRot::sweep_block<false, true, false>,
+      &FixShardlowRot::sweep_block<false, true, true>,
+      &FixShardlowRot::sweep_block<true, false, false>,
+      &FixShardlowRot::sweep_block<true, false, true>,
+      &FixShardlowRot::sweep_block<true, true, false>,
+      &FixShardlowRot::sweep_block<true, true, true>};
   const Sweep sweep_fn =
       sweeps[4 * ghost_pairs + 2 * (domain->deform_vremap != 0) + (vflag_global || vflag_atom)];
+  // block by block: a block's lanes (about 300 bytes per pair in range) are swept while
+  // they are in cache; the order is the sweep order
   for (int colour = 0; colour < ncolours; colour++) {
     if (exchange_before[colour]) exchange([&] { comm->forward_comm(this); });
-    (this->*sweep_fn)(colour, dt);
+    for (int k = colour_begin[colour]; k < colour_begin[colour + 1]; k += SWEEP_BLOCK) {
+      const int n = prepare_active(k, std::min(k + SWEEP_BLOCK, colour_begin[colour + 1]), dt);
+      (this->*sweep_fn)(n, dt);
+    }
     if (exchange_before[colour + 1]) exchange([&] { comm->reverse_comm(this, 6); });
   }
   exchange_steps++;
@@ -661,34 +665,31 @@ void FixShardlowRot::post_run()
   exchange_steps = 0;
 }
 
-/* positions stay fixed during the sweep: the pairs in range, their geometry and their
-   noise are found once per step, where no pair waits for another's velocities */
-void FixShardlowRot::prepare_active(double dt)
+/* positions stay fixed during the sweep: the pairs in range among the swept pairs
+   [first, last) of one colour, their geometry and their noise, found where no pair
+   waits for another's velocities, into lanes [0, n); returns n */
+int FixShardlowRot::prepare_active(int first, int last, double dt)
 {
   const double *const x = flat_rows(atom->x);
   // the geometry goes straight into the lanes: every candidate writes its slot, the count
   // advances only for pairs in range
-  lanes.resize(sweep.size());
-  active_k.resize(sweep.size());
+  lanes.resize(SWEEP_BLOCK);
+  active_k.resize(SWEEP_BLOCK);
   double *__restrict dx = lanes.dx.data(), *__restrict dy = lanes.dy.data(),
                      *__restrict dz = lanes.dz.data(), *__restrict rsq = lanes.rsq.data();
   int *__restrict kidx = active_k.data();
-  active_begin.assign(ncolours + 1, 0);
   int n = 0;
-  for (int colour = 0; colour < ncolours; colour++) {
-    for (int k = colour_begin[colour]; k < colour_begin[colour + 1]; k++) {
-      const SweepReach &p = reach[k];
-      const double *const xi = x + 3 * p.i, *const xj = x + 3 * p.j;
-      const double d0 = xi[0] - xj[0], d1 = xi[1] - xj[1], d2 = xi[2] - xj[2];
-      const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
-      dx[n] = d0;
-      dy[n] = d1;
-      dz[n] = d2;
-      rsq[n] = r2;
-      kidx[n] = k;
-      n += (r2 < p.cutsq) & (r2 >= DPDRot::RSQ_MIN);
-    }
-    active_begin[colour + 1] = n;
+  for (int k = first; k < last; k++) {
+    const SweepReach &p = reach[k];
+    const double *const xi = x + 3 * p.i, *const xj = x + 3 * p.j;
+    const double d0 = xi[0] - xj[0], d1 = xi[1] - xj[1], d2 = xi[2] - xj[2];
+    const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+    dx[n] = d0;
+    dy[n] = d1;
+    dz[n] = d2;
+    rsq[n] = r2;
+    kidx[n] = k;
+    n += (r2 < p.cutsq) & (r2 >= DPDRot::RSQ_MIN);
   }
 
   const double kT = pair_view.kT;
@@ -712,7 +713,7 @@ void FixShardlowRot::prepare_active(double dt)
       });
       lanes.set(a, out);
     }
-    return;
+    return n;
   }
 
   // the coefficient pass on SIMD lanes: gather constants and tags (through local restrict
@@ -740,6 +741,7 @@ void FixShardlowRot::prepare_active(double dt)
     case DPDRot::ENV_HALF: DPDRot::pair_update_lanes<DPDRot::ENV_HALF>(n, kT, dt, lanes); break;
     default: DPDRot::pair_update_lanes<DPDRot::ENV_QUARTER>(n, kT, dt, lanes); break;
   }
+  return n;
 }
 
 /* what the coefficient lanes read of each swept pair, compact and in sweep order (the
@@ -783,8 +785,9 @@ void FixShardlowRot::set_constants(double dt)
   constants_dt = dt;
 }
 
+/* the pair updates of lanes [0, n), in order */
 template <bool GHOSTS, bool VREMAP, bool VIRIAL>
-void FixShardlowRot::sweep_colour(int colour, double dt)
+void FixShardlowRot::sweep_block(int n, double dt)
 {
   double *const v = flat_rows(atom->v);
   double *const omega = flat_rows(atom->omega);
@@ -806,7 +809,7 @@ void FixShardlowRot::sweep_colour(int colour, double dt)
 
   double dvij[3], wi[3], wj[3], J[3];
   DPDRot::PairUpdate pu;
-  for (int a = active_begin[colour]; a < active_begin[colour + 1]; a++) {
+  for (int a = 0; a < n; a++) {
     const SweepCore &sp = core[active_k[a]];
     const int ci = sp.ci, cj = sp.cj;
     const double del[3] = {lanes.dx[a], lanes.dy[a], lanes.dz[a]};

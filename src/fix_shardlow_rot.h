@@ -82,6 +82,9 @@ class FixShardlowRot : public Fix {
   };
 
   static constexpr int SWEEP_STRIDE = 16;    // interleaving of a cell's pairs
+  // swept pairs per block: the lanes of its pairs in range stay in L2 between the
+  // coefficient pass and the sweep
+  static constexpr int SWEEP_BLOCK = 2048;
 
   double inertia;                 // I = inertia m R^2, the integrator's factor (init)
   double inertia_keyword;         // the inertia keyword's factor, 0 if not given
@@ -98,12 +101,11 @@ class FixShardlowRot : public Fix {
   std::vector<SweepPair> sweep_sorted;    // order_sweep's buffer (the last build's list)
   std::vector<int> colour_begin;  // sweep[colour_begin[c] .. colour_begin[c+1])
   std::vector<SweepReach> reach;  // parallel to sweep
-  // this step's pairs in range, by colour: lanes [active_begin[c], active_begin[c+1]),
-  // each with its index in sweep (active_k), its geometry and its update coefficients
-  // (positions and noise stay fixed during the sweep); found in a branch-free pass, so
-  // that no loop mispredicts on the skin shell
+  // the pairs in range of a block of swept pairs (SWEEP_BLOCK of one colour): lanes
+  // [0, n), each with its index in sweep (active_k), its geometry and its update
+  // coefficients (positions and noise stay fixed during the sweep); found in a
+  // branch-free pass, so that no loop mispredicts on the skin shell
   std::vector<int> active_k;
-  std::vector<int> active_begin;
   // what the coefficient lanes read (set_constants, at each build and time step): per
   // swept pair its tags, type pair and inertia terms, per type pair its mode constants;
   // the envelope of the lanes (ENV_GENERAL: the scalar passes) and the lanes themselves
@@ -176,10 +178,10 @@ class FixShardlowRot : public Fix {
   void fractional(const double *r, double *s) const;
   void image(int k, int c, int8_t *img) const;
   void order_sweep(const std::vector<size_t> &order);
-  void prepare_active(double dt);
+  int prepare_active(int first, int last, double dt);
   // GHOSTS: canonical copies may be ghosts (several ranks); VREMAP: Lees-Edwards image
   // velocities; VIRIAL: accumulate the impulse virial (global and/or per atom)
-  template <bool GHOSTS, bool VREMAP, bool VIRIAL> void sweep_colour(int colour, double dt);
+  template <bool GHOSTS, bool VREMAP, bool VIRIAL> void sweep_block(int n, double dt);
 
   // the virial of the step besides the global one: the antisymmetric part and the
   // per-atom values (canonical copies, ghosts included), zeroed by virial_setup()
