@@ -21,8 +21,9 @@
    each particle (the owned one, else one ghost); a periodic image adds its Lees-Edwards
    velocity offset. On one rank every canonical copy is owned, so the sweep needs no
    communication and the pair style's neighbor list (each pair once) suffices; on
-   several ranks a cell can hold pairs of two ghosts, so the fix requests a list with
-   ghost pairs and a larger ghost cutoff.
+   several ranks a cell can hold pairs of two ghosts, so the fix takes every pair of
+   two copies from the pair style's cells (or a LAMMPS list with ghost pairs) and
+   needs a larger ghost cutoff.
 ------------------------------------------------------------------------- */
 
 #include "fix_shardlow_rot.h"
