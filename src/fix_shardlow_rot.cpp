@@ -330,14 +330,35 @@ void FixShardlowRot::build_sweep()
 {
   check_setup();
   index_atoms();
-  std::vector<size_t> order;    // of each pair: colour, then cell (then the two tags)
-  collect_pairs(order);
-  order_sweep(order);
+  // the list scan compiled for the decomposition and the box at hand
+  using Collect = void (FixShardlowRot::*)();
+  static constexpr Collect collect[4] = {
+      &FixShardlowRot::collect_pairs<false, false>, &FixShardlowRot::collect_pairs<false, true>,
+      &FixShardlowRot::collect_pairs<true, false>, &FixShardlowRot::collect_pairs<true, true>};
+  (this->*collect[2 * ghost_pairs + (domain->triclinic != 0)])();
+  order_sweep();
   built_at = neighbor->lastcall;
 }
 
+/* periodic image of copy k relative to the canonical copy c: their separation in box
+   vectors, an integer up to round-off (h_inv has zero tilts for an orthogonal box) */
+inline void FixShardlowRot::image(int k, int c, int8_t *img) const
+{
+  if (k == c) {
+    img[0] = img[1] = img[2] = 0;
+    return;
+  }
+  const double *const xk = atom->x[k], *const xc = atom->x[c];
+  const double d[3] = {xk[0] - xc[0], xk[1] - xc[1], xk[2] - xc[2]};
+  const double *const h_inv = domain->h_inv;
+  img[0] = static_cast<int8_t>(std::lround(h_inv[0] * d[0] + h_inv[5] * d[1] + h_inv[4] * d[2]));
+  img[1] = static_cast<int8_t>(std::lround(h_inv[1] * d[1] + h_inv[3] * d[2]));
+  img[2] = static_cast<int8_t>(std::lround(h_inv[2] * d[2]));
+}
+
 /* canonical copy of each atom on this rank (the owned one, else the first ghost), and
-   the velocity and spin change per unit impulse of every copy */
+   what a pair reads of each copy: its image relative to the canonical copy and the
+   canonical copy's velocity and spin change per unit impulse */
 void FixShardlowRot::index_atoms()
 {
   const tagint *const tag = atom->tag;
@@ -354,205 +375,228 @@ void FixShardlowRot::index_atoms()
     canonical_hash.reserve(nall);
     for (int i = 0; i < nall; i++) canonical_hash.emplace(tag[i], i);
   }
-  // dv = ftm2v J / m, as the integrators convert force to velocity
+  // dv = ftm2v J / m, as the integrators convert force to velocity; a frozen spin has an
+  // infinite moment (0), a free one of zero radius none (-1: an error where a shear pair
+  // needs it). The canonical copy has the lowest index: its row comes first.
   const double ftm2v = force->ftm2v;
-  inv_mass.resize(nall);
-  inv_inertia.resize(nall);
-  // a frozen spin has an infinite moment (0); a free one of zero radius none (-1: an
-  // error where a shear pair needs it)
-  for (int i = 0; i < nall; i++) {
-    inv_mass[i] = ftm2v / atom->rmass[i];
-    const double R = atom->radius[i];
-    inv_inertia[i] = spin_frozen(i) ? 0.0 : R > 0.0 ? ftm2v / (inertia * atom->rmass[i] * R * R)
-                                                    : -1.0;
-  }
-}
-
-void FixShardlowRot::fractional(const double *r, double *s) const
-{
-  if (domain->triclinic) domain->x2lamda(const_cast<double *>(r), s);
-  else
-    for (int d = 0; d < 3; d++) s[d] = (r[d] - domain->boxlo[d]) / domain->prd[d];
-}
-
-/* periodic image of copy k relative to the canonical copy c */
-void FixShardlowRot::image(int k, int c, int8_t *img) const
-{
-  if (k == c) {
-    img[0] = img[1] = img[2] = 0;
-    return;
-  }
-  double sk[3], sc[3];
-  fractional(atom->x[k], sk);
-  fractional(atom->x[c], sc);
-  for (int d = 0; d < 3; d++) img[d] = static_cast<int8_t>(std::lround(sk[d] - sc[d]));
-}
-
-/* the cell q of the midpoint of a pair's two copies, and whether this rank sweeps this
-   representation of the pair: on several ranks the one with its midpoint in the box and
-   in a cell whose centre lies in this rank's sub-domain [lo, hi) (fractional), on one
-   rank the only one, wrapped into the box */
-bool FixShardlowRot::pair_cell(const double *xi, const double *xj, const double *lo,
-                               const double *hi, int *q) const
-{
-  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
-  const double mid[3] = {0.5 * (xi[0] + xj[0]), 0.5 * (xi[1] + xj[1]), 0.5 * (xi[2] + xj[2])};
-  double s[3];
-  fractional(mid, s);
-  for (int d = 0; d < 3; d++) {
-    if (periodic[d]) {
-      if (!ghost_pairs) s[d] -= std::floor(s[d]);
-      else if (s[d] < 0.0 || s[d] >= 1.0) return false;
+  copies.resize(nall);
+  for (int k = 0; k < nall; k++) {
+    CopyRow &row = copies[k];
+    row.radius = atom->radius[k];
+    row.type = atom->type[k];
+    row.canonical = canonical(tag[k]);
+    image(k, row.canonical, row.img);
+    if (row.canonical == k) {
+      const double R = atom->radius[k];
+      row.inv_mass = ftm2v / atom->rmass[k];
+      row.inv_inertia = spin_frozen(k) ? 0.0 : R > 0.0 ? ftm2v / (inertia * atom->rmass[k] * R * R)
+                                                       : -1.0;
+    } else {
+      row.inv_mass = copies[row.canonical].inv_mass;
+      row.inv_inertia = copies[row.canonical].inv_inertia;
     }
-    q[d] = std::min(ncell[d] - 1, std::max(0, static_cast<int>(std::floor(s[d] * ncell[d]))));
-    if (!ghost_pairs) continue;
-    const double centre = (q[d] + 0.5) / ncell[d];
-    const bool last = comm->myloc[d] == comm->procgrid[d] - 1;
-    const bool first = comm->myloc[d] == 0;
-    // non-periodic edges: cells beyond the outer sub-domains belong to them
-    if (!(centre >= lo[d] || (first && !periodic[d])) ||
-        !(centre < hi[d] || (last && !periodic[d])))
-      return false;
   }
-  return true;
 }
 
-/* the candidate pairs of the neighbor list that carry friction, each once, with the key
-   colour * ncells + cell of each */
-void FixShardlowRot::collect_pairs(std::vector<size_t> &order)
+/* the cell grid of this build, with this rank's sub-domain in fractional coordinates and
+   the terms of the buckets */
+FixShardlowRot::CellGrid FixShardlowRot::cell_grid()
 {
-  const double *const *const x = atom->x;
+  CellGrid g;
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  for (int d = 0; d < 3; d++) {
+    g.boxlo[d] = domain->boxlo[d];
+    g.prd[d] = domain->prd[d];
+    g.lo[d] = domain->triclinic ? domain->sublo_lamda[d]
+                                : (domain->sublo[d] - domain->boxlo[d]) / domain->prd[d];
+    g.hi[d] = domain->triclinic ? domain->subhi_lamda[d]
+                                : (domain->subhi[d] - domain->boxlo[d]) / domain->prd[d];
+    g.ncell[d] = ncell[d];
+    g.periodic[d] = periodic[d];
+    g.first[d] = comm->myloc[d] == 0;
+    g.last[d] = comm->myloc[d] == comm->procgrid[d] - 1;
+  }
+  // a bucket colour * ncells + cell is a sum of one term per dimension, of the cell's
+  // place q along it: its colour class (parity; the last cell of an odd periodic row has
+  // the third) and q, times their strides
+  bucket_offset.resize(ncell[0] + ncell[1] + ncell[2]);
+  int *offset = bucket_offset.data();
+  int colour_stride = ncell[0] * ncell[1] * ncell[2], cell_stride = 1;
+  for (int d = 0; d < 3; d++) {
+    g.bucket_offset[d] = offset;
+    for (int q = 0; q < ncell[d]; q++) {
+      const int cq = (ncolour[d] == 3 && q == ncell[d] - 1) ? 2 : (ncolour[d] == 1 ? 0 : q & 1);
+      offset[q] = cq * colour_stride + q * cell_stride;
+    }
+    offset += ncell[d];
+    colour_stride *= ncolour[d];
+    cell_stride *= ncell[d];
+  }
+  return g;
+}
+
+/* the bucket colour * ncells + cell of the midpoint of a pair's two copies, or -1 where
+   this rank does not sweep this representation of the pair: on several ranks it sweeps
+   the one with its midpoint in the box and in a cell whose centre lies in its sub-domain
+   [lo, hi), on one rank the only one, wrapped into the box */
+template <bool GHOSTS, bool TRICLINIC>
+inline int FixShardlowRot::pair_bucket(const CellGrid &g, const double *xi, const double *xj) const
+{
+  double mid[3] = {0.5 * (xi[0] + xj[0]), 0.5 * (xi[1] + xj[1]), 0.5 * (xi[2] + xj[2])};
+  double s[3];
+  if (TRICLINIC) domain->x2lamda(mid, s);
+  else
+    for (int d = 0; d < 3; d++) s[d] = (mid[d] - g.boxlo[d]) / g.prd[d];
+  int bucket = 0;
+  for (int d = 0; d < 3; d++) {
+    if (g.periodic[d]) {
+      if (!GHOSTS) s[d] -= std::floor(s[d]);
+      else if (s[d] < 0.0 || s[d] >= 1.0) return -1;
+    }
+    // clamped before the conversion: no branch on the pair's cell
+    const int n = g.ncell[d];
+    const int q = static_cast<int>(std::min(n - 1.0, std::max(0.0, std::floor(s[d] * n))));
+    bucket += g.bucket_offset[d][q];
+    if (!GHOSTS) continue;
+    const double centre = (q + 0.5) / n;
+    // non-periodic edges: cells beyond the outer sub-domains belong to them
+    if (!(centre >= g.lo[d] || (g.first[d] && !g.periodic[d])) ||
+        !(centre < g.hi[d] || (g.last[d] && !g.periodic[d])))
+      return -1;
+  }
+  return bucket;
+}
+
+/* the candidate pairs of the neighbor list that carry friction, each once, with their
+   bucket colour * ncells + cell */
+template <bool GHOSTS, bool TRICLINIC> void FixShardlowRot::collect_pairs()
+{
+  const double *const x = flat_rows(atom->x);
   const int *const type = atom->type;
   const int *const mask = atom->mask;
   const tagint *const tag = atom->tag;
   const int ntotal = list->inum + list->gnum;
   const int nlocal = atom->nlocal;
   const bool newton_pair = force->newton_pair;
+  const CellGrid grid = cell_grid();
 
-  // this rank's sub-domain in fractional coordinates
-  double lo[3], hi[3];
-  for (int d = 0; d < 3; d++) {
-    lo[d] = domain->triclinic ? domain->sublo_lamda[d]
-                              : (domain->sublo[d] - domain->boxlo[d]) / domain->prd[d];
-    hi[d] = domain->triclinic ? domain->subhi_lamda[d]
-                              : (domain->subhi[d] - domain->boxlo[d]) / domain->prd[d];
-  }
-
-  sweep.clear();
-  const int ncells = ncell[0] * ncell[1] * ncell[2];
+  candidates.clear();
   for (int ii = 0; ii < ntotal; ii++) {
     const int i0 = list->ilist[ii];
     if (!(mask[i0] & groupbit)) continue;
     const int *const jlist = list->firstneigh[i0];
-    for (int jj = 0; jj < list->numneigh[i0]; jj++) {
+    const int jnum = list->numneigh[i0];
+    for (int jj = 0; jj < jnum; jj++) {
       const int j0 = jlist[jj] & NEIGHMASK;
       if (!(mask[j0] & groupbit)) continue;
       // the ghost list holds each pair once with j > i; the half list of one rank too,
       // except that without newton a pair across the boundary appears from both sides
-      if (ghost_pairs ? j0 <= i0 : (!newton_pair && j0 >= nlocal && tag[j0] < tag[i0])) continue;
+      if (GHOSTS ? j0 <= i0 : (!newton_pair && j0 >= nlocal && tag[j0] < tag[i0])) continue;
       const DPDRot::Kind kind = pair_view.kind(type[i0], type[j0]);
-      const DPDRot::PairCoeffs &c = pair_view.coeff(type[i0], type[j0]);
-      if (c.gammaC <= 0.0 && !kind.shear) continue;
-      int q[3];
-      if (!pair_cell(x[i0], x[j0], lo, hi, q)) continue;
-
-      SweepPair sp;
-      const bool ordered = tag[i0] < tag[j0];
-      sp.i = ordered ? i0 : j0;
-      sp.j = ordered ? j0 : i0;
-      sp.ci = canonical(tag[sp.i]);
-      sp.cj = canonical(tag[sp.j]);
-      sp.tag_i = tag[sp.i];
-      sp.tag_j = tag[sp.j];
-      if (kind.shear && !(inv_inertia[sp.ci] >= 0.0 && inv_inertia[sp.cj] >= 0.0))
-        error->one(FLERR, "Fix shardlow/rot: atoms {} and {} have shear friction but zero radius",
-                   sp.tag_i, sp.tag_j);
-      sp.kind = kind;
-      sp.lam_ij = DPDRot::lambda_weight(atom->radius[sp.i], atom->radius[sp.j]);
-      sp.cutsq = force->pair->cutsq[type[i0]][type[j0]];
-      sp.coeffs = &c;
-      sp.inertia.inv_mi = inv_mass[sp.ci];
-      sp.inertia.inv_mj = inv_mass[sp.cj];
-      sp.inertia.inv_Ii = kind.shear ? inv_inertia[sp.ci] : 0.0;
-      sp.inertia.inv_Ij = kind.shear ? inv_inertia[sp.cj] : 0.0;
-      image(sp.i, sp.ci, sp.img_i);
-      image(sp.j, sp.cj, sp.img_j);
-      int cq[3];
-      for (int d = 0; d < 3; d++)
-        cq[d] = (ncolour[d] == 3 && q[d] == ncell[d] - 1) ? 2 : (ncolour[d] == 1 ? 0 : q[d] & 1);
-      const int colour = cq[0] + ncolour[0] * (cq[1] + ncolour[1] * cq[2]);
-      const int cell = (q[2] * ncell[1] + q[1]) * ncell[0] + q[0];
-      order.push_back(static_cast<size_t>(colour) * ncells + cell);
-      sweep.push_back(sp);
+      if (pair_view.coeff(type[i0], type[j0]).gammaC <= 0.0 && !kind.shear) continue;
+      const int bucket = pair_bucket<GHOSTS, TRICLINIC>(grid, x + 3 * i0, x + 3 * j0);
+      if (GHOSTS && bucket < 0) continue;
+      // ordered by an index, not a branch: the tags' order is a coin toss
+      const int ends[2] = {i0, j0};
+      const int swap = tag[j0] < tag[i0];
+      const int i = ends[swap], j = ends[1 - swap];
+      candidates.push_back({tag[i], tag[j], i, j, bucket});
     }
   }
 }
 
-/* bucket by (colour, cell), then each cell's pairs by their tags, then deal them out
+/* sort the candidates by bucket, then each bucket's by their tags, then deal them out
    with a stride: consecutive pairs of the tag order mostly share their first
    particle, and a pair update that waits for the previous one's velocities leaves
-   the core idle. Indices are sorted; the pairs then move once, into sweep order. */
-void FixShardlowRot::order_sweep(const std::vector<size_t> &order)
+   the core idle. Only the compact candidates move; each swept pair's records are
+   written once, in sweep order. */
+void FixShardlowRot::order_sweep()
 {
+  const size_t npairs = candidates.size();
   const int ncells = ncell[0] * ncell[1] * ncell[2];
-  std::vector<int> count(static_cast<size_t>(ncolour[0]) * ncolour[1] * ncolour[2] * ncells + 1, 0);
-  for (const size_t key : order) count[key + 1]++;
-  for (size_t k = 1; k < count.size(); k++) count[k] += count[k - 1];
-  // sorted as contiguous (tags, index) records: comparing through the pairs would chase
-  // a pointer per comparison
-  struct TagOrder {
-    tagint tag_i, tag_j;
-    int k;
-    bool operator<(const TagOrder &o) const
-    {
-      return tag_i < o.tag_i || (tag_i == o.tag_i && tag_j < o.tag_j);
-    }
+  const size_t nbuckets = static_cast<size_t>(ncolours) * ncells;
+  candidates_sorted.resize(npairs);
+  // stable; leaves begin[r] the first place of key r (range + 2 entries: counted two
+  // places up, each key's fill advances its start to the next key's)
+  auto counting_sort = [&](const std::vector<Candidate> &in, std::vector<Candidate> &out,
+                           size_t range, std::vector<int> &begin, auto key) {
+    begin.assign(range + 2, 0);
+    for (const Candidate &c : in) begin[key(c) + 2]++;
+    for (size_t r = 2; r <= range + 1; r++) begin[r] += begin[r - 1];
+    for (const Candidate &c : in) out[begin[key(c) + 1]++] = c;
   };
-  // by_tag: grouped by bucket, each bucket in tag order. Dense tags (a range of at most
-  // two per pair): three stable counting sorts (by the second tag, the first, the bucket);
-  // else a comparison sort per bucket
-  std::vector<TagOrder> by_tag(sweep.size());
-  const bool radix = tag_range <= 2 * static_cast<tagint>(sweep.size());
-  if (radix) {
-    std::vector<TagOrder> sorted(sweep.size());
-    std::vector<int> slots;
-    auto counting_sort = [&](const std::vector<TagOrder> &in, std::vector<TagOrder> &out,
-                             size_t range, auto key) {
-      slots.assign(range + 1, 0);
-      for (const TagOrder &o : in) slots[key(o) + 1]++;
-      for (size_t k = 1; k <= range; k++) slots[k] += slots[k - 1];
-      for (const TagOrder &o : in) out[slots[key(o)]++] = o;
-    };
-    for (size_t k = 0; k < sweep.size(); k++)
-      sorted[k] = {sweep[k].tag_i, sweep[k].tag_j, static_cast<int>(k)};
-    counting_sort(sorted, by_tag, tag_range, [](const TagOrder &o) { return o.tag_j; });
-    counting_sort(by_tag, sorted, tag_range, [](const TagOrder &o) { return o.tag_i; });
-    counting_sort(sorted, by_tag, count.size() - 1, [&](const TagOrder &o) { return order[o.k]; });
+  // Dense tags (a range of at most two per pair): two counting sorts (by the second tag,
+  // then the first); else a comparison sort. Then by bucket, keeping the tag order.
+  if (tag_range <= 2 * static_cast<tagint>(npairs)) {
+    counting_sort(candidates, candidates_sorted, tag_range, sort_slots,
+                  [](const Candidate &c) { return c.tag_j; });
+    counting_sort(candidates_sorted, candidates, tag_range, sort_slots,
+                  [](const Candidate &c) { return c.tag_i; });
   } else {
-    std::vector<int> fill(count.begin(), count.end() - 1);
-    for (size_t k = 0; k < sweep.size(); k++)
-      by_tag[fill[order[k]]++] = {sweep[k].tag_i, sweep[k].tag_j, static_cast<int>(k)};
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate &a, const Candidate &b) {
+      return a.tag_i < b.tag_i || (a.tag_i == b.tag_i && a.tag_j < b.tag_j);
+    });
   }
-  std::vector<int> perm(sweep.size());
-  for (size_t b = 0; b + 1 < count.size(); b++) {
-    const int n = count[b + 1] - count[b];
-    TagOrder *const first = by_tag.data() + count[b];
-    if (n > 1 && !radix) std::sort(first, first + n);
+  counting_sort(candidates, candidates_sorted, nbuckets, bucket_begin,
+                [](const Candidate &c) { return c.bucket; });
+
+  // What the sweep reads of each pair: its reach (every step), its lane constants (prep)
+  // and its state for the sequential update (core). Through local pointers: the byte
+  // stores could otherwise alias every member the loop reads.
+  reach.resize(npairs);
+  prep.resize(npairs);
+  core.resize(npairs);
+  const CopyRow *const rows = copies.data();
+  SweepReach *const reach_k = reach.data();
+  PrepPair *const prep_k = prep.data();
+  SweepCore *const core_k = core.data();
+  const DPDRot::Kind *const kinds = pair_view.kinds;
+  const int stride = pair_view.stride;
+  const double *const *const cutsq = force->pair->cutsq;
+  auto store = [=](int k, const Candidate &c) {
+    const CopyRow &ri = rows[c.i], &rj = rows[c.j];
+    const int mode = ri.type * stride + rj.type;
+    const bool shear = kinds[mode].shear;
+    if (shear && !(ri.inv_inertia >= 0.0 && rj.inv_inertia >= 0.0))
+      error->one(FLERR, "Fix shardlow/rot: atoms {} and {} have shear friction but zero radius",
+                 c.tag_i, c.tag_j);
+    const double lam_ij = DPDRot::lambda_weight(ri.radius, rj.radius);
+    const DPDRot::PairInertia m = {ri.inv_mass, rj.inv_mass, shear ? ri.inv_inertia : 0.0,
+                                   shear ? rj.inv_inertia : 0.0};
+    reach_k[k] = {c.i, c.j, cutsq[ri.type][rj.type]};
+    prep_k[k] = {c.tag_i, c.tag_j, mode, shear, DPDRot::inertia_constants(m, shear, lam_ij)};
+    SweepCore &sc = core_k[k];
+    sc.ci = ri.canonical;
+    sc.cj = rj.canonical;
+    sc.lam_ij = lam_ij;
+    sc.inertia = m;
+    sc.shear = shear;
+    for (int d = 0; d < 3; d++) {
+      sc.img_i[d] = ri.img[d];
+      sc.img_j[d] = rj.img[d];
+    }
+    return kinds[mode].env;
+  };
+  // the lanes evaluate one fixed envelope shared by every pair, else ENV_GENERAL (the
+  // scalar passes; also on builds without wide vectors)
+  bool uniform = true;
+  DPDRot::Envelope env_first = DPDRot::ENV_GENERAL;
+  int k = 0;
+  for (size_t b = 0; b < nbuckets; b++) {
+    const int n = bucket_begin[b + 1] - bucket_begin[b];
+    const Candidate *const first = candidates_sorted.data() + bucket_begin[b];
     // dealt out with a stride (n <= stride keeps the tag order)
-    int *const out = perm.data() + count[b];
-    int k = 0;
     for (int start = 0; start < SWEEP_STRIDE; start++)
-      for (int m = start; m < n; m += SWEEP_STRIDE) out[k++] = first[m].k;
+      for (int m = start; m < n; m += SWEEP_STRIDE) {
+        const DPDRot::Envelope env = store(k, first[m]);
+        if (k++ == 0) env_first = env;
+        uniform = uniform && env == env_first;
+      }
   }
-  // (into the buffer of the last build: no allocation, and no zeroing of a new vector)
-  sweep_sorted.resize(sweep.size());
-  for (size_t k = 0; k < sweep.size(); k++) sweep_sorted[k] = sweep[perm[k]];
-  sweep.swap(sweep_sorted);
-  reach.resize(sweep.size());
-  for (size_t k = 0; k < sweep.size(); k++)
-    reach[k] = {sweep[k].i, sweep[k].j, sweep[k].cutsq};
+  lanes_env = uniform && DPDRot::LANES_PAY ? env_first : DPDRot::ENV_GENERAL;
   colour_begin.assign(ncolours + 1, 0);
-  for (int c = 0; c <= ncolours; c++) colour_begin[c] = count[static_cast<size_t>(c) * ncells];
+  for (int c = 0; c <= ncolours; c++)
+    colour_begin[c] = bucket_begin[static_cast<size_t>(c) * ncells];
 }
 
 /* zero what this step's virial tallies besides the global virial (v_init zeroes that):
@@ -658,8 +702,8 @@ void FixShardlowRot::prepare_active(double dt)
   const double *const x = flat_rows(atom->x);
   // the geometry goes straight into the lanes: every candidate writes its slot, the count
   // advances only for pairs in range
-  lanes.resize(sweep.size());
-  active_k.resize(sweep.size());
+  lanes.resize(reach.size());
+  active_k.resize(reach.size());
   double *__restrict dx = lanes.dx.data(), *__restrict dy = lanes.dy.data(),
                      *__restrict dz = lanes.dz.data(), *__restrict rsq = lanes.rsq.data();
   int *__restrict kidx = active_k.data();
@@ -688,17 +732,19 @@ void FixShardlowRot::prepare_active(double dt)
     DPDRot::PairState ps;
     DPDRot::PairUpdate out{};
     for (int a = 0; a < n; a++) {
-      const SweepPair &sp = sweep[kidx[a]];
+      const PrepPair &pp = prep[kidx[a]];
+      const SweepCore &sc = core[kidx[a]];
       ps.del[0] = dx[a];
       ps.del[1] = dy[a];
       ps.del[2] = dz[a];
       ps.rsq = rsq[a];
-      ps.lam_ij = sp.lam_ij;
-      ps.lam_ji = 1.0 - sp.lam_ij;
-      DPDRot::dispatch_friction(sp.kind, [&](auto spec) {
+      ps.lam_ij = sc.lam_ij;
+      ps.lam_ji = 1.0 - sc.lam_ij;
+      DPDRot::dispatch_friction(pair_view.kinds[pp.mode], [&](auto spec) {
         using S = decltype(spec);
-        noise.draw<DPDRot::NOISE_GAUSSIAN, S::shear>(step, sp.tag_i, sp.tag_j, ps.xi_par, ps.xi);
-        DPDRot::pair_update_coefficients<S::env, S::shear>(*sp.coeffs, kT, dt, ps, sp.inertia, out);
+        noise.draw<DPDRot::NOISE_GAUSSIAN, S::shear>(step, pp.tag_i, pp.tag_j, ps.xi_par, ps.xi);
+        DPDRot::pair_update_coefficients<S::env, S::shear>(pair_view.coeffs[pp.mode], kT, dt, ps,
+                                                           sc.inertia, out);
       });
       lanes.set(a, out);
     }
@@ -732,44 +778,17 @@ void FixShardlowRot::prepare_active(double dt)
   }
 }
 
-/* what the coefficient lanes read of each swept pair, compact and in sweep order (the
-   tags, the type pair's mode constants, the pair's inertia terms), and the envelope they
-   evaluate: one fixed envelope shared by every pair, else ENV_GENERAL (the scalar passes;
-   also on builds without wide vectors) */
+/* the mode constants of each type pair, which depend on the time step */
 void FixShardlowRot::set_constants(double dt)
 {
   const double kT = pair_view.kT;
   const int ntypes = atom->ntypes;
-  const int *const type = atom->type;
-  modes.resize(static_cast<size_t>(ntypes + 1) * (ntypes + 1));
+  const int stride = pair_view.stride;
+  modes.resize(static_cast<size_t>(stride) * stride);
   for (int it = 1; it <= ntypes; it++)
     for (int jt = 1; jt <= ntypes; jt++)
-      modes[it * (ntypes + 1) + jt] =
+      modes[it * stride + jt] =
           DPDRot::mode_constants(pair_view.coeff(it, jt), pair_view.kind(it, jt).shear, kT, dt);
-  prep.resize(sweep.size());
-  core.resize(sweep.size());
-  lanes_env = DPDRot::ENV_GENERAL;
-  bool uniform = true;
-  for (size_t k = 0; k < sweep.size(); k++) {
-    const SweepPair &sp = sweep[k];
-    PrepPair &pp = prep[k];
-    pp.tag_i = sp.tag_i;
-    pp.tag_j = sp.tag_j;
-    pp.mode = type[sp.i] * (ntypes + 1) + type[sp.j];
-    pp.shear = sp.kind.shear;
-    pp.inertia = DPDRot::inertia_constants(sp.inertia, sp.kind.shear, sp.lam_ij);
-    SweepCore &sc = core[k];
-    sc.ci = sp.ci;
-    sc.cj = sp.cj;
-    sc.lam_ij = sp.lam_ij;
-    sc.inertia = sp.inertia;
-    sc.shear = sp.kind.shear;
-    std::copy(sp.img_i, sp.img_i + 3, sc.img_i);
-    std::copy(sp.img_j, sp.img_j + 3, sc.img_j);
-    if (k == 0) lanes_env = sp.kind.env;
-    uniform = uniform && sp.kind.env == lanes_env;
-  }
-  if (!uniform || !DPDRot::LANES_PAY) lanes_env = DPDRot::ENV_GENERAL;
   constants_dt = dt;
 }
 

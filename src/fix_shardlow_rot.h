@@ -57,22 +57,13 @@ class FixShardlowRot : public Fix {
   void unpack_reverse_comm(int, int *, double *) override;
 
  private:
-  // one candidate pair of the sweep, as found in the neighbor list: the two copies
-  // (local or ghost) whose positions form the pair, and the canonical copies (owned,
-  // else the first ghost) whose velocities it reads and changes
-  // Everything a pair update needs besides the particles' state is stored with it: the
-  // sweep reads its list in order, the particles at random.
-  struct SweepPair {
-    int i, j;             // positional copies, tag(i) < tag(j)
-    int ci, cj;           // canonical copies
+  // one candidate pair of the sweep as the list scan finds it: the two copies (local or
+  // ghost) whose positions form the pair, their tags and its (colour, cell) bucket. Only
+  // these records are sorted; what the sweep reads of a pair is stored in sweep order.
+  struct Candidate {
     tagint tag_i, tag_j;
-    DPDRot::Kind kind;    // kernel kind of the type pair
-    int8_t img_i[3], img_j[3];  // periodic image of each positional copy relative to
-                                // its canonical copy (Lees-Edwards velocity offset)
-    double lam_ij;        // lambda weight of i
-    double cutsq;         // squared cutoff of the type pair
-    const DPDRot::PairCoeffs *coeffs;
-    DPDRot::PairInertia inertia;  // inverse masses and moments (zero without shear)
+    int i, j;             // positional copies, tag(i) < tag(j)
+    int bucket;           // colour * ncells + cell
   };
 
   // what every step reads of a swept pair to find whether it is in range
@@ -93,27 +84,30 @@ class FixShardlowRot : public Fix {
   PairDPDRot::View pair_view;     // coefficients, kT, seed of the pair style (init)
   class NeighList *list;
   bigint built_at;                // neighbor build the sweep list belongs to
-  std::vector<SweepPair> sweep;
-  std::vector<SweepPair> sweep_sorted;    // order_sweep's buffer (the last build's list)
-  std::vector<int> colour_begin;  // sweep[colour_begin[c] .. colour_begin[c+1])
-  std::vector<SweepReach> reach;  // parallel to sweep
+  // the last build's candidates, and order_sweep's buffer (kept: no allocation per build)
+  std::vector<Candidate> candidates, candidates_sorted;
+  std::vector<int> sort_slots, bucket_begin;    // order_sweep's counting sorts
+  // the swept pairs in sweep order: reach[k], prep[k] and core[k] are pair k;
+  // pairs [colour_begin[c], colour_begin[c+1]) have colour c
+  std::vector<int> colour_begin;
+  std::vector<SweepReach> reach;
   // this step's pairs in range, by colour: lanes [active_begin[c], active_begin[c+1]),
-  // each with its index in sweep (active_k), its geometry and its update coefficients
+  // each with its index in the sweep (active_k), its geometry and its update coefficients
   // (positions and noise stay fixed during the sweep); found in a branch-free pass, so
   // that no loop mispredicts on the skin shell
   std::vector<int> active_k;
   std::vector<int> active_begin;
-  // what the coefficient lanes read (set_constants, at each build and time step): per
-  // swept pair its tags, type pair and inertia terms, per type pair its mode constants;
-  // the envelope of the lanes (ENV_GENERAL: the scalar passes) and the lanes themselves
+  // what the coefficient lanes read: per swept pair its tags, type pair and inertia terms
+  // (order_sweep), per type pair its mode constants (set_constants, at each build and
+  // time step); the envelope of the lanes (ENV_GENERAL: the scalar passes) and the lanes
   struct PrepPair {
     tagint tag_i, tag_j;
-    int mode;             // index in modes: itype * (ntypes + 1) + jtype
+    int mode;             // index in modes and pair_view: itype * pair_view.stride + jtype
     bool shear;
     DPDRot::InertiaConstants inertia;
   };
   std::vector<PrepPair> prep;
-  // what the sequential sweep reads of each swept pair, one cache line per pair (set_constants)
+  // what the sequential sweep reads of each swept pair, one cache line per pair
   struct alignas(64) SweepCore {
     int ci, cj;
     double lam_ij;
@@ -130,8 +124,16 @@ class FixShardlowRot : public Fix {
   DPDRot::PairNoise::Lanes noise_lanes;
   void set_constants(double dt);
   std::vector<double> dv, dw;     // increments of ghost canonical copies (reverse comm)
-  std::vector<double> inv_mass, inv_inertia;  // per atom, at the last build (inv_inertia 0
-                                              // for a frozen spin, -1 for zero radius)
+  // what a pair reads of each of its two copies (index_atoms, per copy at the last build):
+  // the copy's radius, type, canonical copy and periodic image relative to it (Lees-Edwards
+  // velocity offset), and the canonical copy's velocity and spin change per unit impulse
+  // (inv_inertia 0 for a frozen spin, -1 for zero radius)
+  struct CopyRow {
+    double radius, inv_mass, inv_inertia;
+    int type, canonical;
+    int8_t img[3];
+  };
+  std::vector<CopyRow> copies;
   bool ghost_pairs;               // several ranks: pairs between ghosts, comm per colour
   // several ranks: whether ghosts are exchanged before colour c (the owners' values
   // forward) and after colour c - 1 (the ghosts' increments back); ncolours + 1 entries
@@ -161,20 +163,31 @@ class FixShardlowRot : public Fix {
   bool spin_frozen(int i) const;
   double required_ghost_cutoff() const;
   int cell_count(double width) const;
-  // build_sweep() in steps: the atoms' canonical copies and inverse masses, the candidate
-  // pairs with their (colour, cell) keys, then the pairs in sweep order
+  // build_sweep() in steps: the copies' canonical copies, images and inverse masses, the
+  // candidate pairs with their (colour, cell) buckets, then the pairs in sweep order
   void build_sweep();
   void index_atoms();
   int canonical(tagint t) const
   {
     return canonical_by_array ? canonical_by_tag[t] : canonical_hash.at(t);
   }
-  void collect_pairs(std::vector<size_t> &order);
-  bool pair_cell(const double *xi, const double *xj, const double *lo, const double *hi,
-                 int *q) const;
-  void fractional(const double *r, double *s) const;
+  template <bool GHOSTS, bool TRICLINIC> void collect_pairs();
+  // the cell grid as the list scan reads it: copies of the box, the grid and this rank's
+  // place (first, last: at the low, high end of the processor grid), which the scan's
+  // stores could otherwise alias
+  struct CellGrid {
+    double boxlo[3], prd[3];
+    double lo[3], hi[3];    // this rank's sub-domain, fractional
+    int ncell[3];
+    const int *bucket_offset[3];    // per dimension and cell place: the bucket's term
+    bool periodic[3], first[3], last[3];
+  };
+  std::vector<int> bucket_offset;    // cell_grid()'s terms
+  CellGrid cell_grid();
+  template <bool GHOSTS, bool TRICLINIC>
+  int pair_bucket(const CellGrid &g, const double *xi, const double *xj) const;
   void image(int k, int c, int8_t *img) const;
-  void order_sweep(const std::vector<size_t> &order);
+  void order_sweep();
   void prepare_active(double dt);
   // GHOSTS: canonical copies may be ghosts (several ranks); VREMAP: Lees-Edwards image
   // velocities; VIRIAL: accumulate the impulse virial (global and/or per atom)
