@@ -26,7 +26,8 @@ sys.path.insert(0, str(REPO / "bench"))
 
 from dpdrot import Build, loop_times, run_deck  # noqa: E402
 from dpdrot.decks import PATHS  # noqa: E402
-from production import INIT, INTEGRATOR, build_states, quartiles, run_steps, state_name  # noqa: E402
+from production import (INIT, INTEGRATOR, build_states, quartiles, run_steps,  # noqa: E402
+                        state_name, write_results)
 
 CHOICES = ("own", "lammps")
 
@@ -89,13 +90,8 @@ def main():
             f" lammps {quartiles(1e3 * lam_l)}")
         rows += [(phi, L, r, c, per_step[s, r, k], lists[s, r, k])
                  for r in range(args.rounds) for k, c in enumerate(CHOICES)]
-    text = "\n".join(summary)
-    print(text)
-    (out / f"summary-neighbor_list{stamp}.txt").write_text(text + "\n")
-    with open(out / f"neighbor_list{stamp}.csv", "w") as f:
-        f.write("phi,L,round,neigh,s_per_step,pair_plus_neigh_s_per_step\n")
-        for row in rows:
-            f.write(",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in row) + "\n")
+    write_results(out, "neighbor_list", "summary-neighbor_list", stamp, "\n".join(summary),
+                  "phi,L,round,neigh,s_per_step,pair_plus_neigh_s_per_step", rows)
 
 
 if __name__ == "__main__":

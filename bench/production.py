@@ -75,6 +75,16 @@ def exchanges(text):
         r"Fix shardlow/rot: \d+ colours, (\d+) ghost exchanges per step;.*\(([0-9.eE+-]+) us per", text)]
 
 
+def write_results(out, csv_name, summary_name, stamp, text, header, rows):
+    """Print the summary; keep it and the raw rows (a CSV) under time-stamped names."""
+    print(text)
+    (out / f"{summary_name}{stamp}.txt").write_text(text + "\n")
+    with open(out / f"{csv_name}{stamp}.csv", "w") as f:
+        f.write(header + "\n")
+        for row in rows:
+            f.write(",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in row) + "\n")
+
+
 def quartiles(x):
     return f"{np.median(x):.3g} ({np.percentile(x, 25):.3g}, {np.percentile(x, 75):.3g})"
 
@@ -117,13 +127,9 @@ def parallel(args, builds, states, deck, out, dt):
                      for r in range(args.rounds)]
     lines += [f"  [{b}] = {build.path}" for b, build in enumerate(builds)]
     text = "\n".join(lines)
-    print(text)
-    (out / f"summary_parallel{args.stamp}.txt").write_text(text + "\n")
-    with open(out / f"production_parallel{args.stamp}.csv", "w") as f:
-        f.write("phi,L,build,round,one_rank,two_ranks,side_by_side_each,exchanges_per_step,"
-                "us_per_exchange\n")
-        for row in rows:
-            f.write(",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in row) + "\n")
+    write_results(out, "production_parallel", "summary_parallel", args.stamp, text,
+                  "phi,L,build,round,one_rank,two_ranks,side_by_side_each,exchanges_per_step,"
+                  "us_per_exchange", rows)
 
 
 def main():
@@ -172,12 +178,8 @@ def main():
         lines.append(" ".join(words))
     lines += [f"  [{b}] = {build.path}" for b, build in enumerate(builds)]
     text = "\n".join(lines)
-    print(text)
-    (out / f"summary{args.stamp}.txt").write_text(text + "\n")
-    with open(out / f"production{args.stamp}.csv", "w") as f:
-        f.write("phi,L,build,round,time_units_per_s\n")
-        for row in rows:
-            f.write(",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in row) + "\n")
+    write_results(out, "production", "summary", args.stamp, text,
+                  "phi,L,build,round,time_units_per_s", rows)
 
 
 if __name__ == "__main__":

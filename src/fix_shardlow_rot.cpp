@@ -162,8 +162,9 @@ void FixShardlowRot::init()
   // each pair once, also between ghosts, from the pair style's cells where it has its own
   // list, else LAMMPS's half list with ghost neighbors (newton off: j > i), which LAMMPS
   // builds only from standard bins
+  // (a LAMMPS list arrives through init_list; with the same requests as the last run
+  // LAMMPS keeps the lists and does not call it again: list keeps its value)
   own_pairs = pair->own_neighbor_list() != nullptr;
-  list = nullptr;
   if (ghost_pairs && own_pairs) pair->request_ghost_pairs();
   else if (ghost_pairs) {
     if (neighbor->style != Neighbor::BIN)

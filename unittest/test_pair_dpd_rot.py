@@ -277,3 +277,15 @@ def test_own_neighbor_list_matches_lammps_list(build, tmp_path, mixture_data, sc
     assert diff < 1e-11 * scale, diff
     for key in ("PotEng", "Press", "Pxy", "Pxz", "Pyz"):
         assert np.allclose(own_th[key], ref_th[key], rtol=1e-11, atol=1e-11), key
+
+
+def test_neigh_choice_across_runs(build, tmp_path, mixture_data):
+    """Runs that keep LAMMPS's lists (the same requests as the run before) and runs that
+    switch between the own list and LAMMPS's, under fix shardlow/rot: each continues."""
+    lammps = MIXTURE_PAIRS.replace("pair_style dpd/rot 1 1.0 34387", "pair_style dpd/rot 1 1.0 34387 neigh lammps")
+    deck = from_data(build.plugin, mixture_data).replace("fix 1 all nve/sphere", "fix s all shardlow/rot\nfix 1 all mvv/rot")
+    deck = deck.replace("timestep 0.0002", "timestep 0.005")
+    deck += "run 20\n" + lammps + "run 20\nrun 20\n" + MIXTURE_PAIRS + "run 20\nrun 20\n" + lammps + "run 20\n"
+    th = parse_thermo(run_deck(deck, tmp_path).stdout)
+    assert len(th) == 6
+    assert all(np.isfinite(t["Temp"]).all() for t in th)
