@@ -4,8 +4,10 @@
    LAMMPS's standard bins are half the largest pair range wide, and every atom
    searches the whole stencil of that range: in a suspension the solvent pairs
    (range 1.3) are searched over the colloid pairs' range (2.35), six times the
-   volume. Here each type has its own grid, cells half its own pair range wide, and
-   an atom searches each other type's grid over the range of that type pair only.
+   volume. Here each type has its own grid, cells as wide as its own pair range
+   (narrower cells cost more in rows than they save in candidates: doc/benchmarks.md),
+   and an atom searches each type's grid over the range of that type pair only, the
+   cells within range of the atom itself, without branches on the kept pairs.
    The result is LAMMPS's half list with newton on: each pair once among all ranks.
    - Pairs of one type, orthogonal box: the grid is commensurate with the periodic
      box (as LAMMPS's bins), the cells searched are the upper half of the stencil,

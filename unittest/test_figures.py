@@ -49,7 +49,7 @@ def by_quantity(path):
 def test_calibration_quick(build, tmp_path):
     """Single-colloid hydrodynamics with the calibrated set at its production step (fix
     shardlow/rot, dt_production; short runs: U = 0.3 for 120 time units, Omega = 1 for 60),
-    eta_s 3.711 +- 0.056 (RPF); the step study at the same step (doc/calibration.md,
+    eta_s by RPF over 100 time units; the step study at the same step (doc/calibration.md,
     "Hydrodynamics at the production step") gives drag 1.032 +- 0.019 and torque
     0.943 +- 0.021. Four realizations at a third of these lengths (bench/realizations.py
     calibration, doc/calibration.md "Realization spread"): drag 1.013 (SD 0.024, quoted
@@ -69,9 +69,13 @@ def test_calibration_quick(build, tmp_path):
     assert abs(torque - TORQUE_RECORD) < 3 * np.hypot(torque_se, TORQUE_RECORD_SE), out
     assert torque_se < 0.05, out
     # the solvent viscosity: RPF and Lees-Edwards agree, and RPF is the eta_s the set states
+    # within 3 of its realization spread: 8 realizations of this run (100 time units, L = 8,
+    # dt 0.005) gave 3.623 +- 0.021, SD 0.058 against quoted errors of 0.027-0.070; at 20
+    # time units the SD was 0.131 and the quoted errors half of it (doc/calibration.md)
+    RPF_REALIZATION_SD = 0.058
     (rpf, rpf_se), (le, le_se) = rows["eta_s_rpf"], rows["eta_s_le"]
     assert abs(rpf - le) < 3 * np.hypot(rpf_se, le_se), out
-    assert abs(rpf - ETA_S) < 3 * rpf_se, out
+    assert abs(rpf - ETA_S) < 3 * RPF_REALIZATION_SD, out
     assert rpf_se < 0.03 * ETA_S, out
     assert (tmp_path / "calibration.png").stat().st_size > 10000
 

@@ -155,9 +155,12 @@ def test_sheared_suspension_spins_at_half_the_vorticity(build, tmp_path):
     # the calibrated set's suspension (8 colloids, L = 6) under Lees-Edwards shear: the mean
     # spin of the solvent and of the colloids is -rate/2, each within 4 of its block
     # standard errors. Measured (20 time units): solvent -0.517 +- 0.012, colloids
-    # -0.518 +- 0.019 at dt 0.005; -0.504 +- 0.020 and -0.480 +- 0.018 at dt 0.0025. The
-    # errors bound a spin error the test can see to about 15 % of rate/2 for the colloids;
-    # spins that ignored the flow (0) or took the full vorticity (-rate) fail by 25 SE.
+    # -0.518 +- 0.019 at dt 0.005; -0.504 +- 0.020 and -0.480 +- 0.018 at dt 0.0025. Eight
+    # realizations (builder and pair seeds, 2026-12-18): solvent -0.498 (SD 0.020, quoted
+    # errors 0.013-0.023), colloids -0.513 (SD 0.013, quoted 0.012-0.025, mean 0.0185). The
+    # error bound, 0.035 = 7 % of rate/2, is 1.9 times the mean quoted error (the 99.9 %
+    # point of an error from 10 blocks): the test sees a spin error of about 28 % of rate/2;
+    # spins that ignored the flow (0) or took the full vorticity (-rate) fail by 14 SE.
     # fix shardlow/rot takes the stiff colloid frictions at dt = 0.005; rate 1 heats the
     # suspension by 5 %, which leaves the mean spin alone (it is odd in the rate).
     rate, dt, L = 1.0, 0.005, 6.0
@@ -180,7 +183,7 @@ run 4000
           f"{spins['sol']}, colloids {spins['col']} (-rate/2 = {-rate / 2})")
     for group, s in spins.items():
         assert abs(s.mean + rate / 2) < 4 * s.sem, (group, str(s))
-        assert s.sem < 0.05 * rate / 2, (group, str(s))
+        assert s.sem < 0.07 * rate / 2, (group, str(s))
 
 
 def test_no_shear_friction_leaves_spins_alone(build, tmp_path):

@@ -48,10 +48,13 @@ def test_fig09_solvent_parabola_gives_eta_s(build, tmp_path):
     # lag of a rigid sphere in the parabola, -(4/3) (R/H)^2 = -0.020 at H = 8, within 3 SE
     # (measured +0.001 +- 0.014; the same trajectory averaged with fix ave/chunk's norm
     # sample, which counts a sample without colloids in a slab as u = 0, gives -0.040: a
-    # bias this quick run cannot resolve, so the deck's norm all is what prevents it)
+    # bias this quick run cannot resolve, so the deck's norm all is what prevents it). The
+    # SE is at least the realization spread: five realizations (bench/realizations.py fig09
+    # -n 5, 2026-12-18) gave -0.005 +- 0.007, SD 0.015, quoted errors 0.0044-0.016
+    SLIP_REALIZATION_SD = 0.015
     slip, slip_se = float(data["slip"][suspension]), float(data["slip_se"][suspension])
     faxen = -4 / 3 * (R_COLLOID / 8.0) ** 2
-    assert slip_se < 0.05 and abs(slip - faxen) < 3 * slip_se, out
+    assert slip_se < 0.05 and abs(slip - faxen) < 3 * max(slip_se, SLIP_REALIZATION_SD), out
     phi = read_csv(tmp_path / "fig09.csv")
     assert np.isclose(np.mean(np.asarray(phi["phi_over_bulk"], dtype=float)), 1, atol=0.05), out
 

@@ -65,9 +65,10 @@ MODES = {
     # rc_cs scan; run lengths in time units (the driven error sqrt(2 kT zeta / T) / (zeta U)
     # does not depend on the step); solvent runs at their own step
     # quick: long enough that the 10-block errors of the driven runs stay below the test's
-    # bounds in every realization (doc/calibration.md, "Realization spread")
+    # bounds in every realization, and the solvent's RPF viscosity scatters by 1.6 % between
+    # realizations (doc/calibration.md, "Realization spread")
     "quick": dict(rc_scan=None, torque_time=60, drag_time=120, drag_speed=0.3, gk_L=8,
-                  gk_phi=0.03, gk_time=200, solvent_time=20, solvent_L=8, solvent_dt=0.005,
+                  gk_phi=0.03, gk_time=200, solvent_time=100, solvent_L=8, solvent_dt=0.005,
                   stab_time=1.0),
     "full": dict(rc_scan=(1.28, 1.33, 1.38), torque_time=60, drag_time=160, drag_speed=0.3,
                  gk_L=8, gk_phi=0.03, gk_time=1800, solvent_time=100, solvent_L=10,
