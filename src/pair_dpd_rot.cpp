@@ -287,11 +287,7 @@ void PairDPDRot::init_style()
   if (neigh_own && !own_list_active && comm->me == 0)
     utils::logmesg(lmp, "Pair dpd/rot: LAMMPS's neighbor list ({})\n", why);
   if (own_list_active) {
-    if (!own_list || own_list->pgsize != neighbor->pgsize || own_list->oneatom != neighbor->oneatom) {
-      delete own_list;
-      own_list = new NeighList(lmp);
-      own_list->setup_pages(neighbor->pgsize, neighbor->oneatom);
-    }
+    paged_list(own_list, false);
     list = own_list;
     own_list_build = -1;
     ghost_pairs_requested = false;
@@ -352,14 +348,19 @@ void PairDPDRot::refresh_own_list()
 
   fill_list(own_list, nlocal, false);
   if (!ghost_pairs_requested) return;
-  if (!own_ghost_list || own_ghost_list->pgsize != neighbor->pgsize ||
-      own_ghost_list->oneatom != neighbor->oneatom) {
-    delete own_ghost_list;
-    own_ghost_list = new NeighList(lmp);
-    own_ghost_list->ghost = 1;    // rows for every copy (NeighList::grow)
-    own_ghost_list->setup_pages(neighbor->pgsize, neighbor->oneatom);
-  }
+  paged_list(own_ghost_list, true);
   fill_list(own_ghost_list, nall, true);
+}
+
+/* a list of this style's own, with pages of the current neigh_modify one/page (made
+   anew when they changed); ghost: rows for every copy (NeighList::grow) */
+void PairDPDRot::paged_list(NeighList *&l, bool ghost)
+{
+  if (l && l->pgsize == neighbor->pgsize && l->oneatom == neighbor->oneatom) return;
+  delete l;
+  l = new NeighList(lmp);
+  l->ghost = ghost ? 1 : 0;
+  l->setup_pages(neighbor->pgsize, neighbor->oneatom);
 }
 
 /* the rows of atoms [0, nrows) of list l from the cells: the half list of the owned atoms,

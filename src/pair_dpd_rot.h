@@ -131,6 +131,7 @@ class PairDPDRot : public Pair {
   bool own_list_possible(std::string &why) const;
   void refresh_own_list();
   void fill_list(class NeighList *l, int nrows, bool all_copies);
+  void paged_list(class NeighList *&l, bool ghost);
 
   int asym_request = DPDRotAsym::NONE;
   double asym_virial[DPDRotAsym::NASYM] = {0.0, 0.0, 0.0};

@@ -248,6 +248,13 @@ run 0
     return read_last_dump(tmp_path / "forces.dump"), parse_thermo(proc.stdout)[-1]
 
 
+def with_lammps_list(text):
+    """The mixture's pair style with LAMMPS's neighbor list (neigh lammps)."""
+    style = "pair_style dpd/rot 1 1.0 34387"
+    assert style in text
+    return text.replace(style, style + " neigh lammps")
+
+
 OWN_LIST_SCENES = {
     # the half stencil (orthogonal box), the tag-parity rules (tilted box), two ranks
     "orthogonal": ("", 1),
@@ -265,8 +272,7 @@ def test_own_neighbor_list_matches_lammps_list(build, tmp_path, mixture_data, sc
     doubled pair shows in every kind of term."""
     box, nprocs = OWN_LIST_SCENES[scene]
     deck = from_data(build.plugin, mixture_data) + box
-    lammps = deck.replace("pair_style dpd/rot 1 1.0 34387", "pair_style dpd/rot 1 1.0 34387 neigh lammps")
-    assert lammps != deck
+    lammps = with_lammps_list(deck)
     own, own_th = forces_after_run0(build, deck, tmp_path / "own", nprocs)
     ref, ref_th = forces_after_run0(build, lammps, tmp_path / "lammps", nprocs)
     assert np.array_equal(own[:, 0], ref[:, 0])
@@ -282,7 +288,7 @@ def test_own_neighbor_list_matches_lammps_list(build, tmp_path, mixture_data, sc
 def test_neigh_choice_across_runs(build, tmp_path, mixture_data):
     """Runs that keep LAMMPS's lists (the same requests as the run before) and runs that
     switch between the own list and LAMMPS's, under fix shardlow/rot: each continues."""
-    lammps = MIXTURE_PAIRS.replace("pair_style dpd/rot 1 1.0 34387", "pair_style dpd/rot 1 1.0 34387 neigh lammps")
+    lammps = with_lammps_list(MIXTURE_PAIRS)
     deck = from_data(build.plugin, mixture_data).replace("fix 1 all nve/sphere", "fix s all shardlow/rot\nfix 1 all mvv/rot")
     deck = deck.replace("timestep 0.0002", "timestep 0.005")
     deck += "run 20\n" + lammps + "run 20\nrun 20\n" + MIXTURE_PAIRS + "run 20\nrun 20\n" + lammps + "run 20\n"
