@@ -101,11 +101,12 @@ endif()
 
 # --- the plugin ---------------------------------------------------------------------
 set(DPDROT_SOURCES src/dpdrotplugin.cpp src/pair_dpd_rot.cpp src/pair_exp_colloid.cpp
-  src/fix_mvv_rot.cpp src/fix_shardlow_rot.cpp src/compute_pressure_rot.cpp
+  src/fix_mvv_rot.cpp src/fix_shardlow_rot.cpp src/dpdrot_sweep_list.cpp src/compute_pressure_rot.cpp
   src/compute_pressure_rot_types.cpp
   src/compute_stress_rot_atom.cpp src/dpdrot_asym_sources.cpp)
 if(DPDROT_OPENMP)
-  list(APPEND DPDROT_SOURCES src/pair_dpd_rot_omp.cpp src/pair_exp_colloid_omp.cpp)
+  list(APPEND DPDROT_SOURCES src/pair_dpd_rot_omp.cpp src/pair_exp_colloid_omp.cpp
+    src/fix_shardlow_rot_omp.cpp src/fix_mvv_rot_omp.cpp)
 endif()
 add_library(dpdrotplugin MODULE ${DPDROT_SOURCES})
 target_include_directories(dpdrotplugin PRIVATE ${LAMMPS_HEADER_DIR})
@@ -130,7 +131,8 @@ if(DPDROT_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  add_executable(test_kernel unittest/test_kernel.cpp unittest/test_cells.cpp)
+  add_executable(test_kernel unittest/test_kernel.cpp unittest/test_cells.cpp
+    unittest/test_sweep_list.cpp src/dpdrot_sweep_list.cpp)
   target_link_libraries(test_kernel PRIVATE dpdrot_kernel Eigen3::Eigen GTest::gtest_main)
   include(GoogleTest)
   gtest_discover_tests(test_kernel)

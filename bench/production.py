@@ -9,7 +9,7 @@ restart; a build's ratio to the first build is taken between the same state of a
 processes. Medians and quartiles over the rounds.
 
   /usr/bin/python3 bench/production.py [BUILD ...] [--rounds 5] [--steps 2000] [--np 1]
-      [--phi 0.1 0.3 0.5] [--L 10 20] [--out DIR] [--parallel]
+      [--phi 0.1 0.3 0.5] [--L 10 20] [--out DIR] [--parallel] [--threads N ...]
 
 Writes production-<date>-<time>.csv and summary-<date>-<time>.txt (with --parallel:
 production_parallel-..., summary_parallel-...) into --out. A build is a directory with
@@ -18,7 +18,10 @@ length at L = 10; larger boxes run steps (10/L)^3 so that every timing is about 
 --parallel: each round and build runs one rank alone, two ranks, and two one-rank
 processes side by side (the machine's own two-core limit: two independent runs); it
 reports the two-rank rate over each of those, and the sweep's ghost exchanges per step
-and their cost (fix shardlow/rot's line in the log)."""
+and their cost (fix shardlow/rot's line in the log).
+--threads N ...: the last build also runs as the /omp styles on N threads (-sf omp -pk omp
+N: pair dpd/rot/omp, fix shardlow/rot/omp), each thread count a contender of its own in the
+rounds; ratios to the first build's plain run and to the last build on the first N."""
 
 import argparse
 import re
@@ -143,6 +146,8 @@ def main():
     ap.add_argument("--out", default=str(REPO / "build/bench/production"))
     ap.add_argument("--parallel", action="store_true",
                     help="one rank, two ranks and two one-rank runs side by side")
+    ap.add_argument("--threads", type=int, nargs="*", default=[],
+                    help="thread counts of the last build's /omp contenders")
     args = ap.parse_args()
     # each run keeps its own files (runs often share the folder, for its restarts)
     args.stamp = time.strftime("-%Y%m%d-%H%M%S")
@@ -155,31 +160,39 @@ def main():
     deck = timing_deck(states, out, args.steps)
     if args.parallel:
         return parallel(args, builds, states, deck, out, dt)
-    # rate[b][r][s]: time units per wall-clock second
-    rate = np.zeros((len(builds), args.rounds, len(states)))
+    # contenders: every build plain, then the last one on each thread count of --threads
+    contenders = [(f"[{b}]", build, []) for b, build in enumerate(builds)]
+    contenders += [(f"[{len(builds) - 1}] omp {n}", builds[-1], ["-sf", "omp", "-pk", "omp", str(n)])
+                   for n in args.threads]
+    # rate[c][r][s]: time units per wall-clock second
+    rate = np.zeros((len(contenders), args.rounds, len(states)))
     for r in range(args.rounds):
-        for b, build in enumerate(builds):
-            text = run_deck(deck, out / f"run-{b}-{r}", nprocs=args.np, variables=PATHS,
-                            build=build, timeout=3600).stdout
+        for c, (_, build, lmp_args) in enumerate(contenders):
+            text = run_deck(deck, out / f"run-{c}-{r}", nprocs=args.np, variables=PATHS,
+                            build=build, args=lmp_args, timeout=3600).stdout
             timed = loop_times(text)[1::2]
-            rate[b, r] = [run_steps(args.steps, L) * dt / t for (_, L), t in zip(states, timed)]
+            rate[c, r] = [run_steps(args.steps, L) * dt / t for (_, L), t in zip(states, timed)]
     q = quartiles
     lines = [f"time units per wall-clock second, fix shardlow/rot + mvv/rot at dt {dt:g}, "
              f"{args.np} rank(s), {args.rounds} rounds: median (quartiles); per core-second "
-             f"divide by {args.np}"]
+             f"divide by {args.np} (and by the threads)"]
     rows = []
+    first_omp = len(builds)
     for s, (phi, L) in enumerate(states):
         words = [f"  phi {phi:g} L {L:g}:"]
-        for b, build in enumerate(builds):
-            words.append(f"[{b}] {q(rate[b, :, s])}")
-            if b:
-                words.append(f"[{b}]/[0] {q(rate[b, :, s] / rate[0, :, s])}")
-            rows += [(phi, L, b, r, rate[b, r, s]) for r in range(args.rounds)]
+        for c, (label, _, _) in enumerate(contenders):
+            words.append(f"{label} {q(rate[c, :, s])}")
+            if c:
+                words.append(f"{label}/[0] {q(rate[c, :, s] / rate[0, :, s])}")
+            if c > first_omp:
+                words.append(f"{label}/{contenders[first_omp][0]} "
+                             f"{q(rate[c, :, s] / rate[first_omp, :, s])}")
+            rows += [(phi, L, label, r, rate[c, r, s]) for r in range(args.rounds)]
         lines.append(" ".join(words))
     lines += [f"  [{b}] = {build.path}" for b, build in enumerate(builds)]
     text = "\n".join(lines)
     write_results(out, "production", "summary", args.stamp, text,
-                  "phi,L,build,round,time_units_per_s", rows)
+                  "phi,L,contender,round,time_units_per_s", rows)
 
 
 if __name__ == "__main__":

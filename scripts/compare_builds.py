@@ -12,8 +12,8 @@ A build directory is one with dpdrotplugin.so and lmp (cmake's build/, or a copy
 portable builds (-DDPDROT_NATIVE=OFF) for bitwise identity: the native build's FMA
 contraction may differ between two correct codes. The variants are the ones the physics
 depends on: both integrators, the kernel kinds (shear or not, envelopes s = 1, 0.5, 0.25 and
-a general s), newton off, the exp/colloid overlay, Lees-Edwards shear, OpenMP threads and
-two MPI ranks."""
+a general s), newton off, the exp/colloid overlay, Lees-Edwards shear, OpenMP threads (2
+and 4), two MPI ranks and two ranks of two threads."""
 
 import argparse
 import sys
@@ -80,7 +80,9 @@ VARIANTS = {
                          + "fix shear all deform 1 xy erate 0.05 remap v\n", 1, []),
     "mvv_omp": (MIXTURE_PAIRS, MVV, 1, ["-sf", "omp", "-pk", "omp", "2"]),
     "shardlow_omp": (MIXTURE_PAIRS, SHARDLOW, 1, ["-sf", "omp", "-pk", "omp", "2"]),
+    "shardlow_omp4": (MIXTURE_PAIRS, SHARDLOW, 1, ["-sf", "omp", "-pk", "omp", "4"]),
     "shardlow_2ranks": (MIXTURE_PAIRS, SHARDLOW, 2, []),
+    "shardlow_2ranks_omp": (MIXTURE_PAIRS, SHARDLOW, 2, ["-sf", "omp", "-pk", "omp", "2"]),
     "mvv_2ranks": (MIXTURE_PAIRS, MVV, 2, []),
 }
 

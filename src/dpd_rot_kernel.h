@@ -14,6 +14,7 @@
 #define DPDROT_KERNEL_H
 
 #include <cmath>
+#include <type_traits>
 #include <cstdint>
 
 // what the SIMD loops call must be inlined, or the loop is not vectorised (GCC's inliner
@@ -162,6 +163,27 @@ template <class F> inline void dispatch(const Kind &k, F &&f)
 template <class F> inline void dispatch_friction(const Kind &k, F &&f)
 {
   detail::dispatch_envelope<CONS_NONE>(k, f);
+}
+
+// The same idiom for run-time switches: f(std::bool_constant<flag>()...) for each flag,
+// in order, so that a loop compiled for the scene pays only for what it uses.
+template <class F> inline void dispatch_flags(F &&f) { f(); }
+template <class F, class... Flags> inline void dispatch_flags(F &&f, bool flag, Flags... rest)
+{
+  if (flag)
+    dispatch_flags([&](auto... tail) { f(std::true_type(), tail...); }, rest...);
+  else
+    dispatch_flags([&](auto... tail) { f(std::false_type(), tail...); }, rest...);
+}
+
+// and for a fixed envelope (not ENV_GENERAL): f(std::integral_constant<Envelope, ENV>())
+template <class F> inline void dispatch_fixed_envelope(Envelope env, F &&f)
+{
+  switch (env) {
+    case ENV_ONE: return f(std::integral_constant<Envelope, ENV_ONE>());
+    case ENV_HALF: return f(std::integral_constant<Envelope, ENV_HALF>());
+    default: return f(std::integral_constant<Envelope, ENV_QUARTER>());
+  }
 }
 
 // Inputs of one pair. del = x_i - x_j, dv = v_i - v_j; wi, wj angular velocities;

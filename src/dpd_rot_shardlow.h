@@ -273,11 +273,12 @@ DPDROT_HD DPDROT_LANE_INLINE double exp_neg(double x)
 DPDROT_HD DPDROT_LANE_INLINE double ExpLanes::eval(double x) { return exp_neg(x); }
 
 // The same coefficients for many pairs at once, on SIMD lanes (the sweep's coefficient
-// pass: square roots, divisions and exponentials, no pair waiting for another). What stays
-// fixed between neighbor builds is gathered from ModeConstants and InertiaConstants; a batch
-// holds n pairs as arrays (UpdateLanes) and pair_update_lanes runs pair_update on each,
-// both branches of each mode evaluated and one selected (exp_neg for std::exp: the results
-// agree with the scalar passes to a few units in the last place).
+// pass: square roots, divisions and exponentials, no pair waiting for another). A batch
+// holds n pairs' geometry and noise as arrays (UpdateLanes); each lane gathers its
+// constants by index (LaneSources: its pair's inverse masses, its type pair's
+// ModeConstants), and pair_update_lanes runs pair_update on each, both branches of each
+// mode evaluated and one selected (exp_neg for std::exp: the results agree with the scalar
+// passes to a few units in the last place).
 // Whether the lanes pay on this build: vectors of four doubles or more (AVX and later);
 // narrower builds (SSE2, the portable default on x86-64) take the scalar passes.
 #if defined(__AVX__)
@@ -286,46 +287,27 @@ constexpr bool LANES_PAY = true;
 constexpr bool LANES_PAY = false;
 #endif
 
-// write access to the constants of the lanes, through restrict pointers
-struct LaneConstants {
-  double *__restrict rcinv, *__restrict gammaC, *__restrict gammaS, *__restrict mu_par,
-      *__restrict inv_mu_par, *__restrict mu_rot, *__restrict amp_par, *__restrict amp_perp;
-  void set(size_t a, const ModeConstants &k, const InertiaConstants &m) const
-  {
-    rcinv[a] = k.rcinv;
-    gammaC[a] = k.gammaC;
-    gammaS[a] = k.gammaS;
-    amp_par[a] = k.amp_par;
-    amp_perp[a] = k.amp_perp;
-    mu_par[a] = m.mu_par;
-    inv_mu_par[a] = m.inv_mu_par;
-    mu_rot[a] = m.mu_rot;
-  }
+// where lane a's constants are: pair[a] is its pair, mode[pair] the pair's type pair (an
+// index in modes), mu_par, inv_mu_par, mu_rot the pairs' InertiaConstants
+struct LaneSources {
+  const int *pair;
+  const int *mode;
+  const ModeConstants *modes;
+  const double *mu_par, *inv_mu_par, *mu_rot;
 };
 
 struct UpdateLanes {
-  // inputs: geometry, constants, unit normals (xi = 0 for a pair without shear)
+  // inputs: geometry, unit normals (xi = 0 for a pair without shear)
   std::vector<double> dx, dy, dz, rsq;
-  std::vector<double> rcinv, gammaC, gammaS, mu_par, inv_mu_par, mu_rot, amp_par, amp_perp;
   std::vector<double> xi_par, xi0, xi1, xi2;
   // outputs: the fields of PairUpdate
   std::vector<double> e0, e1, e2, decay_par, decay_perp, n0, n1, n2;
 
   void resize(size_t n)
   {
-    for (auto *v : {&dx, &dy, &dz, &rsq, &rcinv, &gammaC, &gammaS, &mu_par, &inv_mu_par,
-                    &mu_rot, &amp_par, &amp_perp, &xi_par, &xi0, &xi1, &xi2, &e0, &e1, &e2,
+    for (auto *v : {&dx, &dy, &dz, &rsq, &xi_par, &xi0, &xi1, &xi2, &e0, &e1, &e2,
                     &decay_par, &decay_perp, &n0, &n1, &n2})
       if (v->size() < n) v->resize(n);
-  }
-  LaneConstants constants()
-  {
-    return {rcinv.data(), gammaC.data(), gammaS.data(), mu_par.data(), inv_mu_par.data(),
-            mu_rot.data(), amp_par.data(), amp_perp.data()};
-  }
-  void set_constants(size_t a, const ModeConstants &k, const InertiaConstants &m)
-  {
-    constants().set(a, k, m);
   }
   void set(size_t a, const PairUpdate &in)
   {
@@ -353,17 +335,17 @@ struct UpdateLanes {
 
 // Lanes [0, n) of L through pair_update (exp_neg, both branches of each mode evaluated),
 // one envelope for all (not ENV_GENERAL, whose pow() is scalar).
-template <Envelope ENV> inline void pair_update_lanes(int n, double kT, double dt, UpdateLanes &L)
+template <Envelope ENV>
+inline void pair_update_lanes(int n, double kT, double dt, const LaneSources &src,
+                              UpdateLanes &L)
 {
   static_assert(ENV != ENV_GENERAL, "the lanes evaluate fixed envelopes only");
   const double *__restrict dx = L.dx.data(), *__restrict dy = L.dy.data(),
                            *__restrict dz = L.dz.data(), *__restrict rsq = L.rsq.data();
-  const double *__restrict rcinv = L.rcinv.data(), *__restrict gC = L.gammaC.data(),
-                           *__restrict gS = L.gammaS.data(), *__restrict mu_par = L.mu_par.data(),
-                           *__restrict inv_mu_par = L.inv_mu_par.data(),
-                           *__restrict mu_rot = L.mu_rot.data(),
-                           *__restrict amp_par = L.amp_par.data(),
-                           *__restrict amp_perp = L.amp_perp.data();
+  const int *__restrict pair = src.pair, *__restrict mode = src.mode;
+  const ModeConstants *__restrict modes = src.modes;
+  const double *__restrict mu_par = src.mu_par, *__restrict inv_mu_par = src.inv_mu_par,
+                           *__restrict mu_rot = src.mu_rot;
   const double *__restrict xp = L.xi_par.data(), *__restrict x0 = L.xi0.data(),
                            *__restrict x1 = L.xi1.data(), *__restrict x2 = L.xi2.data();
   double *__restrict e0 = L.e0.data(), *__restrict e1 = L.e1.data(), *__restrict e2 = L.e2.data(),
@@ -372,9 +354,11 @@ template <Envelope ENV> inline void pair_update_lanes(int n, double kT, double d
                      *__restrict n2 = L.n2.data();
 #pragma omp simd
   for (int a = 0; a < n; a++) {
-    pair_update<ENV, ExpLanes, true, true>(dx[a], dy[a], dz[a], rsq[a], rcinv[a], 0.0, gC[a],
-                                           gS[a], amp_par[a], amp_perp[a], mu_par[a],
-                                           inv_mu_par[a], mu_rot[a], kT, dt, xp[a], x0[a], x1[a],
+    const int k = pair[a];
+    const ModeConstants &c = modes[mode[k]];
+    pair_update<ENV, ExpLanes, true, true>(dx[a], dy[a], dz[a], rsq[a], c.rcinv, 0.0, c.gammaC,
+                                           c.gammaS, c.amp_par, c.amp_perp, mu_par[k],
+                                           inv_mu_par[k], mu_rot[k], kT, dt, xp[a], x0[a], x1[a],
                                            x2[a], e0[a], e1[a], e2[a], dpar[a], dperp[a], n0[a],
                                            n1[a], n2[a]);
   }

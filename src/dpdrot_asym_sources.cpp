@@ -4,17 +4,15 @@
 
 #include "dpdrot_asym_sources.h"
 
-#include "dpdrot_asym_virial.h"
-#include "fix_shardlow_rot.h"
-#include "pair_dpd_rot.h"
-
 #include "atom.h"
 #include "compute.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "group.h"
 #include "modify.h"
+#include "pair.h"
 
 #include <algorithm>
 #include <cctype>
@@ -55,27 +53,30 @@ void LAMMPS_NS::check_stress_args(LAMMPS *lmp, const char *style, int narg, char
 void AsymSources::init(const char *compute_style, bool pairs_wanted, bool fixes_wanted,
                        int request, Pair *pair_only)
 {
-  // every dpd/rot style: force->pair itself, or each matching hybrid sub-style (the nsub-th
-  // match; a single match comes back for any nsub)
-  std::vector<PairDPDRot *> all;
+  // every dpd/rot style that is a source: force->pair itself, or each matching hybrid
+  // sub-style (the nsub-th match; a single match comes back for any nsub)
+  using PairSource = std::pair<Pair *, DPDRotAsym::Source *>;
+  std::vector<PairSource> all;
   if (force->pair)
     for (int nsub = 1;; nsub++) {
-      auto p = dynamic_cast<PairDPDRot *>(force->pair_match("^dpd/rot", 0, nsub));
-      if (!p || std::find(all.begin(), all.end(), p) != all.end()) break;
-      all.push_back(p);
+      Pair *p = force->pair_match("^dpd/rot", 0, nsub);
+      auto source = dynamic_cast<DPDRotAsym::Source *>(p);
+      if (!source || std::find(all.begin(), all.end(), PairSource(p, source)) != all.end()) break;
+      all.emplace_back(p, source);
     }
   // fix shardlow/rot tallies A when its pair style has the request: ask every style
-  for (auto p : all) p->request_asymmetric_virial(request);
+  for (auto &p : all) p.second->request_asymmetric_virial(request);
 
   pairs.clear();
   if (pairs_wanted) pairs = all;
   if (pair_only)
-    if (auto p = dynamic_cast<PairDPDRot *>(pair_only)) pairs.push_back(p);
+    if (auto source = dynamic_cast<DPDRotAsym::Source *>(pair_only))
+      pairs.emplace_back(pair_only, source);
   fixes.clear();
   if (fixes_wanted)
     for (auto &ifix : modify->get_fix_list())
-      if (auto f = dynamic_cast<FixShardlowRot *>(ifix))
-        if (f->thermo_virial) fixes.push_back(f);
+      if (auto source = dynamic_cast<DPDRotAsym::Source *>(ifix))
+        if (ifix->thermo_virial) fixes.push_back(source);
 
   if (all.empty() && !warned && comm->me == 0) {
     error->warning(FLERR, "Compute {}: no pair style dpd/rot, so no antisymmetric virial: the "
@@ -87,9 +88,9 @@ void AsymSources::init(const char *compute_style, bool pairs_wanted, bool fixes_
 void AsymSources::sum_global(double *a) const
 {
   std::fill(a, a + DPDRotAsym::NASYM, 0.0);
-  for (auto p : pairs)
-    if (p->compute_flag)
-      for (int k = 0; k < DPDRotAsym::NASYM; k++) a[k] += p->asymmetric_virial()[k];
+  for (auto &p : pairs)
+    if (p.first->compute_flag)
+      for (int k = 0; k < DPDRotAsym::NASYM; k++) a[k] += p.second->asymmetric_virial()[k];
   for (auto f : fixes)
     for (int k = 0; k < DPDRotAsym::NASYM; k++) a[k] += f->asymmetric_virial()[k];
 }
@@ -97,9 +98,9 @@ void AsymSources::sum_global(double *a) const
 void AsymSources::add_peratom(double *a, int npair) const
 {
   constexpr int N = DPDRotAsym::NASYM;
-  for (auto p : pairs)
-    if (p->compute_flag)
-      if (const double *pa = p->asymmetric_vatom())
+  for (auto &p : pairs)
+    if (p.first->compute_flag)
+      if (const double *pa = p.second->asymmetric_vatom())
         for (int i = 0; i < N * npair; i++) a[i] += pa[i];
   // as compute stress/atom reads a fix's vatom: owned rows, none before the fix set it up
   for (auto f : fixes)
@@ -112,9 +113,9 @@ void AsymSources::sum_by_type(double *pair_part, double *fix_part) const
   const size_t n = DPDRotAsym::type_table_size(atom->ntypes);
   std::fill_n(pair_part, n, 0.0);
   std::fill_n(fix_part, n, 0.0);
-  for (auto p : pairs)
-    if (p->compute_flag)
-      if (const double *t = p->type_virial())
+  for (auto &p : pairs)
+    if (p.first->compute_flag)
+      if (const double *t = p.second->type_virial())
         for (size_t k = 0; k < n; k++) pair_part[k] += t[k];
   for (auto f : fixes)
     if (const double *t = f->type_virial())

@@ -1,7 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    DPD-ROT: where computes pressure/rot and stress/rot/atom find the
    antisymmetric virial A (dpdrot_asym_virial.h): every pair style dpd/rot (also
-   under pair_style hybrid or hybrid/overlay) and every fix shardlow/rot.
+   under pair_style hybrid or hybrid/overlay) and every fix, each through the
+   DPDRotAsym::Source interface it implements (pair dpd/rot, fix shardlow/rot).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_DPDROT_ASYM_SOURCES_H
@@ -9,12 +10,12 @@
 
 #include "pointers.h"
 
+#include "dpdrot_asym_virial.h"
+
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
-
-class PairDPDRot;
-class FixShardlowRot;
 
 // The arguments of computes pressure/rot and stress/rot/atom (ID group style temp-ID
 // [keywords]), checked before their base class reads them so that errors name the
@@ -43,8 +44,9 @@ class AsymSources : protected Pointers {
   bool any_source() const { return !pairs.empty() || !fixes.empty(); }
 
  private:
-  std::vector<PairDPDRot *> pairs;
-  std::vector<FixShardlowRot *> fixes;
+  // the pair styles (with their compute_flag) and fixes that are sources
+  std::vector<std::pair<class Pair *, DPDRotAsym::Source *>> pairs;
+  std::vector<DPDRotAsym::Source *> fixes;
   bool warned = false;
 };
 

@@ -94,6 +94,23 @@ struct Tally {
   }
 };
 
+// A source of A (pair styles dpd/rot, fix shardlow/rot), as the stress computes read it
+// (dpdrot_asym_sources.h): found by a cast to this interface, not to the source's class.
+class Source {
+ public:
+  // a compute's request (Request bits): a pair style tallies from then on; a fix follows
+  // its pair style's request and ignores this
+  virtual void request_asymmetric_virial(int /*which*/) {}
+  // this rank's A (xy, xz, yz), per atom (rows of NASYM, or nullptr), the virial per type
+  // pair (rows of NTYPEROW, or nullptr), valid on the steps they were tallied
+  virtual const double *asymmetric_virial() const = 0;
+  virtual const double *asymmetric_vatom() const = 0;
+  virtual const double *type_virial() const = 0;
+
+ protected:
+  ~Source() = default;
+};
+
 }    // namespace DPDRotAsym
 
 #endif

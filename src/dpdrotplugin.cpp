@@ -16,6 +16,8 @@
 #include "pair_dpd_rot.h"
 #include "pair_exp_colloid.h"
 #ifdef DPDROT_HAVE_OPENMP
+#include "fix_mvv_rot_omp.h"
+#include "fix_shardlow_rot_omp.h"
 #include "pair_dpd_rot_omp.h"
 #include "pair_exp_colloid_omp.h"
 #endif
@@ -80,5 +82,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "pair", "exp/colloid/omp",
                  "exponential colloid repulsion, OpenMP version (DPD-ROT)",
                  (void *) &make_pair<PairExpColloidOMP>);
+  register_style(reg, lmp, handle, "fix", "mvv/rot/omp",
+                 "fix mvv/rot with its per-atom loops on OpenMP threads (DPD-ROT)",
+                 (void *) &make_fix<FixMVVRotOMP>);
+  register_style(reg, lmp, handle, "fix", "shardlow/rot/omp",
+                 "fix shardlow/rot with its work items on OpenMP threads (DPD-ROT)",
+                 (void *) &make_fix<FixShardlowRotOMP>);
 #endif
 }

@@ -229,6 +229,10 @@ void FixMVVRot::initial_integrate(int /*vflag*/)
   }
 
   const double dtlrotate = dtl / inertia;
+  // each atom on its own: any number of threads gives the same numbers
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     // position from the half-step velocity, then the predicted velocity v~
@@ -263,6 +267,10 @@ void FixMVVRot::final_integrate()
   // the state check of every atom folded into one flag (no call per atom); a flagged
   // step finds the atom and stops with its message
   bool suspect = false;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1) \
+    reduction(|| : suspect)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (correct) kick(v[i], dtc / rmass[i], fstore[i]);
@@ -276,7 +284,7 @@ void FixMVVRot::final_integrate()
       }
       copy3(fstore[i] + 3, torque[i]);
     }
-    suspect |= !state_ok(v[i], omega[i]);
+    suspect = suspect || !state_ok(v[i], omega[i]);
   }
   if (suspect)
     for (int i = 0; i < nlocal; i++)

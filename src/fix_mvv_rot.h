@@ -49,6 +49,7 @@ class FixMVVRot : public Fix {
   void *extract(const char *, int &) override;
 
  protected:
+  int nthreads = 1;    // threads of the per-atom loops (fix mvv/rot/omp: package omp)
   double lambda;       // prediction weight of the new velocity
   double inertia;      // I = inertia * m * R^2
   double dtv, dtf, dtl;

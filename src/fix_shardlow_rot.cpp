@@ -41,10 +41,14 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "update.h"
 
 #include <algorithm>
 #include <cmath>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 #include <cstring>
 #include <utility>
 
@@ -132,9 +136,11 @@ int FixShardlowRot::setmask()
 
 void FixShardlowRot::init()
 {
-  pair = dynamic_cast<PairDPDRot *>(force->pair);
-  if (!pair || !utils::strmatch(force->pair_style, "^dpd/rot"))
-    error->all(FLERR, "Fix shardlow/rot requires pair_style dpd/rot (not inside hybrid)");
+  // any pair style that offers the contract (dpd/rot and its variants; not hybrid)
+  pair = dynamic_cast<DPDRot::SweptPair *>(force->pair);
+  if (!pair)
+    error->all(FLERR, "Fix shardlow/rot requires pair_style dpd/rot (not inside hybrid), "
+               "found pair_style {}", force->pair_style ? force->pair_style : "none");
   // the pair style (initialised just before) keeps the conservative forces, this fix
   // takes the friction and noise
   pair->use_conservative_only();
@@ -287,7 +293,7 @@ void FixShardlowRot::setup(int vflag)
   virial_setup();
   check_setup();
   built_at = -1;    // atoms, lists and coefficients may all have changed since the last run
-  constants_at = -1;
+  set_constants(update->dt);
 }
 
 /* a cell whose centre a rank owns reaches half a cell beyond its sub-domain, and the
@@ -358,12 +364,17 @@ void FixShardlowRot::build_sweep()
   check_setup();
   index_atoms();
   // the list scan compiled for the decomposition and the box at hand
-  using Collect = void (FixShardlowRot::*)();
-  static constexpr Collect collect[4] = {
-      &FixShardlowRot::collect_pairs<false, false>, &FixShardlowRot::collect_pairs<false, true>,
-      &FixShardlowRot::collect_pairs<true, false>, &FixShardlowRot::collect_pairs<true, true>};
-  (this->*collect[2 * ghost_pairs + (domain->triclinic != 0)])();
-  order_sweep();
+  DPDRot::dispatch_flags(
+      [&](auto ghosts, auto triclinic) {
+        collect_pairs<decltype(ghosts)::value, decltype(triclinic)::value>();
+      },
+      ghost_pairs, domain->triclinic != 0);
+  const DPDRot::SweepTypeTables types = {pair_view.kinds, cutsq_by_mode.data(), pair_view.stride};
+  const int bad = sweep.build(candidates, tag_range, ncolours, ncell[0] * ncell[1] * ncell[2],
+                              copies.data(), types, nthreads);
+  if (bad >= 0)
+    error->one(FLERR, "Fix shardlow/rot: atoms {} and {} have shear friction but zero radius",
+               sweep.tag_i[bad], sweep.tag_j[bad]);
   built_at = neighbor->lastcall;
 }
 
@@ -408,7 +419,7 @@ void FixShardlowRot::index_atoms()
   const double ftm2v = force->ftm2v;
   copies.resize(nall);
   for (int k = 0; k < nall; k++) {
-    CopyRow &row = copies[k];
+    DPDRot::SweepCopy &row = copies[k];
     row.radius = atom->radius[k];
     row.type = atom->type[k];
     row.canonical = canonical(tag[k]);
@@ -507,125 +518,60 @@ template <bool GHOSTS, bool TRICLINIC> void FixShardlowRot::collect_pairs()
   const bool newton_pair = force->newton_pair;
   const CellGrid grid = cell_grid();
 
-  candidates.clear();
-  for (int ii = 0; ii < ntotal; ii++) {
-    const int i0 = list->ilist[ii];
-    if (!(mask[i0] & groupbit)) continue;
-    const int *const jlist = list->firstneigh[i0];
-    const int jnum = list->numneigh[i0];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j0 = jlist[jj] & NEIGHMASK;
-      if (!(mask[j0] & groupbit)) continue;
-      // LAMMPS's ghost list holds each pair once with j > i, the pair style's in either
-      // order; the half list of one rank too, except that without newton a pair across
-      // the boundary appears from both sides
-      if (GHOSTS ? (!own_pairs && j0 <= i0) : (!newton_pair && j0 >= nlocal && tag[j0] < tag[i0]))
-        continue;
-      const DPDRot::Kind kind = pair_view.kind(type[i0], type[j0]);
-      if (pair_view.coeff(type[i0], type[j0]).gammaC <= 0.0 && !kind.shear) continue;
-      const int bucket = pair_bucket<GHOSTS, TRICLINIC>(grid, x + 3 * i0, x + 3 * j0);
-      if (GHOSTS && bucket < 0) continue;
-      // ordered by an index, not a branch: the tags' order is a coin toss
-      const int ends[2] = {i0, j0};
-      const int swap = tag[j0] < tag[i0];
-      const int i = ends[swap], j = ends[1 - swap];
-      candidates.push_back({tag[i], tag[j], i, j, bucket});
-    }
-  }
-}
-
-/* sort the candidates by bucket, then each bucket's by their tags, then deal them out
-   with a stride: consecutive pairs of the tag order mostly share their first
-   particle, and a pair update that waits for the previous one's velocities leaves
-   the core idle. Only the compact candidates move; each swept pair's records are
-   written once, in sweep order. */
-void FixShardlowRot::order_sweep()
-{
-  const size_t npairs = candidates.size();
-  const int ncells = ncell[0] * ncell[1] * ncell[2];
-  const size_t nbuckets = static_cast<size_t>(ncolours) * ncells;
-  candidates_sorted.resize(npairs);
-  // stable; leaves begin[r] the first place of key r (range + 2 entries: counted two
-  // places up, each key's fill advances its start to the next key's)
-  auto counting_sort = [&](const std::vector<Candidate> &in, std::vector<Candidate> &out,
-                           size_t range, std::vector<int> &begin, auto key) {
-    begin.assign(range + 2, 0);
-    for (const Candidate &c : in) begin[key(c) + 2]++;
-    for (size_t r = 2; r <= range + 1; r++) begin[r] += begin[r - 1];
-    for (const Candidate &c : in) out[begin[key(c) + 1]++] = c;
-  };
-  // Dense tags (a range of at most two per pair): two counting sorts (by the second tag,
-  // then the first); else a comparison sort. Then by bucket, keeping the tag order.
-  if (tag_range <= 2 * static_cast<tagint>(npairs)) {
-    counting_sort(candidates, candidates_sorted, tag_range, sort_slots,
-                  [](const Candidate &c) { return c.tag_j; });
-    counting_sort(candidates_sorted, candidates, tag_range, sort_slots,
-                  [](const Candidate &c) { return c.tag_i; });
-  } else {
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate &a, const Candidate &b) {
-      return a.tag_i < b.tag_i || (a.tag_i == b.tag_i && a.tag_j < b.tag_j);
-    });
-  }
-  counting_sort(candidates, candidates_sorted, nbuckets, bucket_begin,
-                [](const Candidate &c) { return c.bucket; });
-
-  // What the sweep reads of each pair: its reach (every step), its lane constants (prep)
-  // and its state for the sequential update (core). Through local pointers: the byte
-  // stores could otherwise alias every member the loop reads.
-  reach.resize(npairs);
-  prep.resize(npairs);
-  core.resize(npairs);
-  const CopyRow *const rows = copies.data();
-  SweepReach *const reach_k = reach.data();
-  PrepPair *const prep_k = prep.data();
-  SweepCore *const core_k = core.data();
-  const DPDRot::Kind *const kinds = pair_view.kinds;
-  const int stride = pair_view.stride;
-  const double *const *const cutsq = force->pair->cutsq;
-  auto store = [=](int k, const Candidate &c) {
-    const CopyRow &ri = rows[c.i], &rj = rows[c.j];
-    const int mode = ri.type * stride + rj.type;
-    const bool shear = kinds[mode].shear;
-    if (shear && !(ri.inv_inertia >= 0.0 && rj.inv_inertia >= 0.0))
-      error->one(FLERR, "Fix shardlow/rot: atoms {} and {} have shear friction but zero radius",
-                 c.tag_i, c.tag_j);
-    const double lam_ij = DPDRot::lambda_weight(ri.radius, rj.radius);
-    const DPDRot::PairInertia m = {ri.inv_mass, rj.inv_mass, shear ? ri.inv_inertia : 0.0,
-                                   shear ? rj.inv_inertia : 0.0};
-    reach_k[k] = {c.i, c.j, cutsq[ri.type][rj.type]};
-    prep_k[k] = {c.tag_i, c.tag_j, mode, shear, DPDRot::inertia_constants(m, shear, lam_ij)};
-    SweepCore &sc = core_k[k];
-    sc.ci = ri.canonical;
-    sc.cj = rj.canonical;
-    sc.lam_ij = lam_ij;
-    sc.inertia = m;
-    sc.shear = shear;
-    for (int d = 0; d < 3; d++) {
-      sc.img_i[d] = ri.img[d];
-      sc.img_j[d] = rj.img[d];
-    }
-    return kinds[mode].env;
-  };
-  // the lanes evaluate one fixed envelope shared by every pair, else ENV_GENERAL (the
-  // scalar passes; also on builds without wide vectors)
-  bool uniform = true;
-  DPDRot::Envelope env_first = DPDRot::ENV_GENERAL;
-  int k = 0;
-  for (size_t b = 0; b < nbuckets; b++) {
-    const int n = bucket_begin[b + 1] - bucket_begin[b];
-    const Candidate *const first = candidates_sorted.data() + bucket_begin[b];
-    // dealt out with a stride (n <= stride keeps the tag order)
-    for (int start = 0; start < SWEEP_STRIDE; start++)
-      for (int m = start; m < n; m += SWEEP_STRIDE) {
-        const DPDRot::Envelope env = store(k, first[m]);
-        if (k++ == 0) env_first = env;
-        uniform = uniform && env == env_first;
+  // contiguous stretches of the list, one per thread, joined in stretch order: the
+  // candidates of a serial scan, in its order
+  if (static_cast<int>(thread_candidates.size()) < nthreads) thread_candidates.resize(nthreads);
+  std::vector<size_t> offset(nthreads + 1, 0);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
+#endif
+  {
+#if defined(_OPENMP)
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+    const int t = 0, nt = 1;
+#endif
+    std::vector<DPDRot::SweepCandidate> &out = nt == 1 ? candidates : thread_candidates[t];
+    out.clear();
+    const int first = static_cast<int>(static_cast<int64_t>(ntotal) * t / nt);
+    const int last = static_cast<int>(static_cast<int64_t>(ntotal) * (t + 1) / nt);
+    for (int ii = first; ii < last; ii++) {
+      const int i0 = list->ilist[ii];
+      if (!(mask[i0] & groupbit)) continue;
+      const int *const jlist = list->firstneigh[i0];
+      const int jnum = list->numneigh[i0];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j0 = jlist[jj] & NEIGHMASK;
+        if (!(mask[j0] & groupbit)) continue;
+        // LAMMPS's ghost list holds each pair once with j > i, the pair style's in either
+        // order; the half list of one rank too, except that without newton a pair across
+        // the boundary appears from both sides
+        if (GHOSTS ? (!own_pairs && j0 <= i0) : (!newton_pair && j0 >= nlocal && tag[j0] < tag[i0]))
+          continue;
+        const DPDRot::Kind kind = pair_view.kind(type[i0], type[j0]);
+        if (pair_view.coeff(type[i0], type[j0]).gammaC <= 0.0 && !kind.shear) continue;
+        const int bucket = pair_bucket<GHOSTS, TRICLINIC>(grid, x + 3 * i0, x + 3 * j0);
+        if (GHOSTS && bucket < 0) continue;
+        // ordered by an index, not a branch: the tags' order is a coin toss
+        const int ends[2] = {i0, j0};
+        const int swap = tag[j0] < tag[i0];
+        const int i = ends[swap], j = ends[1 - swap];
+        out.push_back({tag[i], tag[j], i, j, bucket});
       }
+    }
+    if (nt > 1) {
+      offset[t + 1] = out.size();
+#if defined(_OPENMP)
+#pragma omp barrier
+#pragma omp single
+#endif
+      {
+        for (int u = 0; u < nt; u++) offset[u + 1] += offset[u];
+        candidates.resize(offset[nt]);
+      }
+      std::copy(out.begin(), out.end(), candidates.begin() + offset[t]);
+    }
   }
-  lanes_env = uniform && DPDRot::LANES_PAY ? env_first : DPDRot::ENV_GENERAL;
-  colour_begin.assign(ncolours + 1, 0);
-  for (int c = 0; c <= ncolours; c++)
-    colour_begin[c] = bucket_begin[static_cast<size_t>(c) * ncells];
 }
 
 /* zero what this step's virial tallies besides the global virial (v_init zeroes that):
@@ -666,11 +612,8 @@ void FixShardlowRot::initial_integrate(int vflag)
   // their old images: refresh them before pairs are formed across the boundary
   if (domain->box_change) comm->forward_comm();
   const double dt = update->dt;
+  if (dt != constants_dt) set_constants(dt);
   if (neighbor->lastcall != built_at) build_sweep();
-  if (neighbor->lastcall != constants_at || dt != constants_dt) {
-    set_constants(dt);
-    constants_at = neighbor->lastcall;
-  }
   // increments of ghost canonical copies: zero between colours (pack_reverse_comm)
   if (static_cast<int>(dv.size()) < 3 * atom->nmax) {
     dv.assign(3 * atom->nmax, 0.0);
@@ -678,34 +621,82 @@ void FixShardlowRot::initial_integrate(int vflag)
   }
   // a scene pays only for what it uses: one rank has no ghost canonical copies, a
   // box at rest no image velocities, most steps no virial
-  using Sweep = void (FixShardlowRot::*)(int, double);
-  static constexpr Sweep sweeps[8] = {
-      &FixShardlowRot::sweep_block<false, false, false>,
-      &FixShardlowRot::sweep_block<false, false, true>,
-      &FixShardlowRot::sweep_block<false, true, false>,
-      &FixShardlowRot::sweep_block<false, true, true>,
-      &FixShardlowRot::sweep_block<true, false, false>,
-      &FixShardlowRot::sweep_block<true, false, true>,
-      &FixShardlowRot::sweep_block<true, true, false>,
-      &FixShardlowRot::sweep_block<true, true, true>};
-  const Sweep sweep_fn =
-      sweeps[4 * ghost_pairs + 2 * (domain->deform_vremap != 0) + (vflag_global || vflag_atom)];
-  // block by block: a block's lanes (about 300 bytes per pair in range) are swept while
-  // they are in cache; the order is the sweep order
-  for (int colour = 0; colour < ncolours; colour++) {
-    if (exchange_before[colour]) exchange([&] { comm->forward_comm(this); });
-    for (int k = colour_begin[colour]; k < colour_begin[colour + 1]; k += SWEEP_BLOCK) {
-      const int n = prepare_active(k, std::min(k + SWEEP_BLOCK, colour_begin[colour + 1]), dt);
-      (this->*sweep_fn)(n, dt);
-    }
-    if (exchange_before[colour + 1]) exchange([&] { comm->reverse_comm(this, 6); });
-  }
+  DPDRot::dispatch_flags(
+      [&](auto ghosts, auto vremap, auto virial) {
+        sweep_phases<decltype(ghosts)::value, decltype(vremap)::value, decltype(virial)::value>(dt);
+      },
+      ghost_pairs, domain->deform_vremap != 0, vflag_global || vflag_atom);
   exchange_steps++;
   // the per-atom virial of ghost canonical copies goes to their owners
   if (ghost_pairs && vflag_atom) {
     reverse_virial = true;
     comm->reverse_comm(this, asym.atom ? 6 + DPDRotAsym::NASYM : 6);
     reverse_virial = false;
+  }
+}
+
+void FixShardlowRot::set_threads(int n)
+{
+  nthreads = std::max(1, n);
+}
+
+/* Phase by phase (colour), with the ghost exchanges between them; the work items of a
+   phase share no atom, so they run on nthreads threads in any order, and each item's
+   share of the virial is summed in item order after the phase. Within an item, block by
+   block: a block's lanes (about 200 bytes per pair in range) are swept while they are in
+   cache, in the item's order. */
+template <bool GHOSTS, bool VREMAP, bool VIRIAL> void FixShardlowRot::sweep_phases(double dt)
+{
+  if (static_cast<int>(scratch.size()) < nthreads) scratch.resize(nthreads);
+  auto sweep_item = [&](int w, int thread) {
+    Scratch &s = scratch[thread];
+    double *const part = VIRIAL ? item_virial.data() +
+        static_cast<size_t>(item_virial_row) * (w - sweep.phase_begin[0]) : nullptr;
+    // this item's targets of A: its own global and type sums, the shared per-atom rows
+    DPDRotAsym::Tally tally = asym;
+    if (VIRIAL && tally.global) tally.global = part + 6;
+    if (VIRIAL && tally.by_type) tally.by_type = part + 6 + DPDRotAsym::NASYM;
+    const int end = sweep.item_begin[w + 1];
+    for (int k = sweep.item_begin[w]; k < end; k += SWEEP_BLOCK) {
+      const int n = prepare_active(s, k, std::min(k + SWEEP_BLOCK, end), dt);
+      sweep_block<GHOSTS, VREMAP, VIRIAL>(s, n, dt, part, tally);
+    }
+  };
+  if (VIRIAL) {
+    item_virial_row = 6 + DPDRotAsym::NASYM +
+        (asym.by_type ? static_cast<int>(DPDRotAsym::type_table_size(atom->ntypes)) : 0);
+    item_virial.assign(static_cast<size_t>(item_virial_row) * (sweep.phase_begin[ncolours] -
+                                                                 sweep.phase_begin[0]), 0.0);
+  }
+  for (int colour = 0; colour < ncolours; colour++) {
+    if (exchange_before[colour]) exchange([&] { comm->forward_comm(this); });
+    const int first = sweep.phase_begin[colour], last = sweep.phase_begin[colour + 1];
+#if defined(_OPENMP)
+    if (nthreads > 1) {
+      // static: a thread takes the same stretch of the cell order (the same region of the
+      // box) in every phase, so the atoms it changes stay in its core's caches
+#pragma omp parallel for num_threads(nthreads) schedule(static)
+      for (int w = first; w < last; w++) sweep_item(w, omp_get_thread_num());
+    } else
+#endif
+      for (int w = first; w < last; w++) sweep_item(w, 0);
+    if (exchange_before[colour + 1]) exchange([&] { comm->reverse_comm(this, 6); });
+  }
+  if (VIRIAL) virial_reduce(sweep.phase_begin[ncolours] - sweep.phase_begin[0]);
+}
+
+/* the items' shares of the step's virial, summed in item order */
+void FixShardlowRot::virial_reduce(int nitems)
+{
+  const double *part = item_virial.data();
+  const size_t ntype = item_virial_row - 6 - DPDRotAsym::NASYM;
+  for (int w = 0; w < nitems; w++, part += item_virial_row) {
+    if (vflag_global)
+      for (int k = 0; k < 6; k++) virial[k] += part[k];
+    if (asym.global)
+      for (int k = 0; k < DPDRotAsym::NASYM; k++) asym.global[k] += part[6 + k];
+    if (asym.by_type)
+      for (size_t k = 0; k < ntype; k++) asym.by_type[k] += part[6 + DPDRotAsym::NASYM + k];
   }
 }
 
@@ -729,22 +720,24 @@ void FixShardlowRot::post_run()
 }
 
 /* positions stay fixed during the sweep: the pairs in range among the swept pairs
-   [first, last) of one colour, their geometry and their noise, found where no pair
-   waits for another's velocities, into lanes [0, n); returns n */
-int FixShardlowRot::prepare_active(int first, int last, double dt)
+   [first, last) of one work item, their geometry and their noise, found where no pair
+   waits for another's velocities, into the lanes [0, n) of s; returns n */
+int FixShardlowRot::prepare_active(Scratch &s, int first, int last, double dt) const
 {
   const double *const x = flat_rows(atom->x);
   // the geometry goes straight into the lanes: every candidate writes its slot, the count
   // advances only for pairs in range
+  DPDRot::UpdateLanes &lanes = s.lanes;
   lanes.resize(SWEEP_BLOCK);
-  active_k.resize(SWEEP_BLOCK);
+  s.active_k.resize(SWEEP_BLOCK);
   double *__restrict dx = lanes.dx.data(), *__restrict dy = lanes.dy.data(),
                      *__restrict dz = lanes.dz.data(), *__restrict rsq = lanes.rsq.data();
-  int *__restrict kidx = active_k.data();
+  int *__restrict kidx = s.active_k.data();
+  const int *__restrict pi = sweep.i.data(), *__restrict pj = sweep.j.data();
+  const double *__restrict cutsq = sweep.cutsq.data();
   int n = 0;
   for (int k = first; k < last; k++) {
-    const SweepReach &p = reach[k];
-    const double *const xi = x + 3 * p.i, *const xj = x + 3 * p.j;
+    const double *const xi = x + 3 * pi[k], *const xj = x + 3 * pj[k];
     const double d0 = xi[0] - xj[0], d1 = xi[1] - xj[1], d2 = xi[2] - xj[2];
     const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
     dx[n] = d0;
@@ -752,75 +745,81 @@ int FixShardlowRot::prepare_active(int first, int last, double dt)
     dz[n] = d2;
     rsq[n] = r2;
     kidx[n] = k;
-    n += (r2 < p.cutsq) & (r2 >= DPDRot::RSQ_MIN);
+    n += (r2 < cutsq[k]) & (r2 >= DPDRot::RSQ_MIN);
   }
 
   const double kT = pair_view.kT;
   const uint64_t step = static_cast<uint64_t>(update->ntimestep);
-  if (lanes_env == DPDRot::ENV_GENERAL) {
+  if (sweep.uniform_env == DPDRot::ENV_GENERAL) {
     // the scalar pass (pair_update, library exp), for envelopes the lanes do not evaluate
     // and builds whose vectors are too narrow to pay
     DPDRot::PairUpdate out{};
     double xi_par = 0.0, xi[3] = {0.0, 0.0, 0.0};
     for (int a = 0; a < n; a++) {
-      const PrepPair &pp = prep[kidx[a]];
-      DPDRot::dispatch_friction(pair_view.kinds[pp.mode], [&](auto spec) {
+      const int k = kidx[a];
+      const int mode = sweep.mode[k];
+      const DPDRot::InertiaConstants m = {sweep.mu_par[k], sweep.inv_mu_par[k], sweep.mu_rot[k]};
+      DPDRot::dispatch_friction(pair_view.kinds[mode], [&](auto spec) {
         using S = decltype(spec);
-        noise.draw<DPDRot::NOISE_GAUSSIAN, S::shear>(step, pp.tag_i, pp.tag_j, xi_par, xi);
+        noise.draw<DPDRot::NOISE_GAUSSIAN, S::shear>(step, sweep.tag_i[k], sweep.tag_j[k],
+                                                    xi_par, xi);
         DPDRot::pair_update<S::env, DPDRot::ExpLibrary, false, S::shear>(
-            dx[a], dy[a], dz[a], rsq[a], modes[pp.mode], pp.inertia, kT, dt, xi_par, xi[0],
-            xi[1], xi[2], out);
+            dx[a], dy[a], dz[a], rsq[a], modes[mode], m, kT, dt, xi_par, xi[0], xi[1], xi[2],
+            out);
       });
       lanes.set(a, out);
     }
     return n;
   }
 
-  // the coefficient pass on SIMD lanes: gather constants and tags (through local restrict
-  // pointers: a byte store could otherwise alias every vector's pointer), draw the noise,
-  // evaluate
-  noise_lanes.resize(n);
+  // the coefficient pass on SIMD lanes: the noise of the lanes' tags, then the update,
+  // which gathers each lane's constants by its index in the sweep list
+  DPDRot::PairNoise::Lanes &nl = s.noise;
+  nl.resize(n);
   {
-    const PrepPair *__restrict prep_k = prep.data();
-    const DPDRot::ModeConstants *__restrict mode_k = modes.data();
-    const DPDRot::LaneConstants constants = lanes.constants();
-    uint64_t *__restrict tag_i = noise_lanes.tag_i.data(), *__restrict tag_j = noise_lanes.tag_j.data();
-    uint8_t *__restrict shear = noise_lanes.shear.data();
+    const int64_t *__restrict ti = sweep.tag_i.data(), *__restrict tj = sweep.tag_j.data();
+    const uint8_t *__restrict sh = sweep.shear.data();
+    uint64_t *__restrict tag_i = nl.tag_i.data(), *__restrict tag_j = nl.tag_j.data();
+    uint8_t *__restrict shear = nl.shear.data();
     for (int a = 0; a < n; a++) {
-      const PrepPair &pp = prep_k[kidx[a]];
-      constants.set(a, mode_k[pp.mode], pp.inertia);
-      tag_i[a] = pp.tag_i;
-      tag_j[a] = pp.tag_j;
-      shear[a] = pp.shear;
+      const int k = kidx[a];
+      tag_i[a] = ti[k];
+      tag_j[a] = tj[k];
+      shear[a] = sh[k];
     }
   }
-  noise.gaussian_lanes(n, step, noise_lanes, lanes.xi_par.data(), lanes.xi0.data(),
-                       lanes.xi1.data(), lanes.xi2.data());
-  switch (lanes_env) {
-    case DPDRot::ENV_ONE: DPDRot::pair_update_lanes<DPDRot::ENV_ONE>(n, kT, dt, lanes); break;
-    case DPDRot::ENV_HALF: DPDRot::pair_update_lanes<DPDRot::ENV_HALF>(n, kT, dt, lanes); break;
-    default: DPDRot::pair_update_lanes<DPDRot::ENV_QUARTER>(n, kT, dt, lanes); break;
-  }
+  noise.gaussian_lanes(n, step, nl, lanes.xi_par.data(), lanes.xi0.data(), lanes.xi1.data(),
+                       lanes.xi2.data());
+  const DPDRot::LaneSources src = {kidx, sweep.mode.data(), modes.data(), sweep.mu_par.data(),
+                                   sweep.inv_mu_par.data(), sweep.mu_rot.data()};
+  DPDRot::dispatch_fixed_envelope(sweep.uniform_env, [&](auto env) {
+    DPDRot::pair_update_lanes<decltype(env)::value>(n, kT, dt, src, lanes);
+  });
   return n;
 }
 
-/* the mode constants of each type pair, which depend on the time step */
+/* per type pair: the squared cutoff and the mode constants, which depend on the time
+   step */
 void FixShardlowRot::set_constants(double dt)
 {
   const double kT = pair_view.kT;
   const int ntypes = atom->ntypes;
   const int stride = pair_view.stride;
   modes.resize(static_cast<size_t>(stride) * stride);
+  cutsq_by_mode.assign(static_cast<size_t>(stride) * stride, 0.0);
   for (int it = 1; it <= ntypes; it++)
-    for (int jt = 1; jt <= ntypes; jt++)
+    for (int jt = 1; jt <= ntypes; jt++) {
       modes[it * stride + jt] =
           DPDRot::mode_constants(pair_view.coeff(it, jt), pair_view.kind(it, jt).shear, kT, dt);
+      cutsq_by_mode[it * stride + jt] = force->pair->cutsq[it][jt];
+    }
   constants_dt = dt;
 }
 
-/* the pair updates of lanes [0, n), in order */
+/* the pair updates of lanes [0, n) of s, in order */
 template <bool GHOSTS, bool VREMAP, bool VIRIAL>
-void FixShardlowRot::sweep_block(int n, double dt)
+void FixShardlowRot::sweep_block(const Scratch &s, int n, double dt, double *part,
+                                 const DPDRotAsym::Tally &tally)
 {
   double *const v = flat_rows(atom->v);
   double *const omega = flat_rows(atom->omega);
@@ -840,11 +839,12 @@ void FixShardlowRot::sweep_block(int n, double dt)
     }
   };
 
+  const DPDRot::UpdateLanes &lanes = s.lanes;
   double dvij[3], wi[3], wj[3], J[3];
   DPDRot::PairUpdate pu;
   for (int a = 0; a < n; a++) {
-    const SweepCore &sp = core[active_k[a]];
-    const int ci = sp.ci, cj = sp.cj;
+    const int k = s.active_k[a];
+    const int ci = sweep.ci[k], cj = sweep.cj[k];
     const double del[3] = {lanes.dx[a], lanes.dy[a], lanes.dz[a]};
     lanes.get(a, pu);
 
@@ -861,23 +861,23 @@ void FixShardlowRot::sweep_block(int n, double dt)
       }
     }
     if (VREMAP) {
-      const int8_t *a = sp.img_i, *b = sp.img_j;
-      if (mask[ci] & deform_bit) add_image_velocity(h_rate, a[0], a[1], a[2], 1.0, dvij);
-      if (mask[cj] & deform_bit) add_image_velocity(h_rate, b[0], b[1], b[2], -1.0, dvij);
+      const int8_t *const img = sweep.img.data() + 6 * static_cast<size_t>(k);
+      if (mask[ci] & deform_bit) add_image_velocity(h_rate, img[0], img[1], img[2], 1.0, dvij);
+      if (mask[cj] & deform_bit) add_image_velocity(h_rate, img[3], img[4], img[5], -1.0, dvij);
     }
-    const bool shear = sp.shear;
-    const double lam_ij = sp.lam_ij, lam_ji = 1.0 - sp.lam_ij;
+    const bool shear = sweep.shear[k];
+    const double lam_ij = sweep.lam_ij[k], lam_ji = 1.0 - lam_ij;
     if (shear) DPDRot::apply_pair_update<true>(pu, del, dvij, wi, wj, lam_ij, lam_ji, J);
     else DPDRot::apply_pair_update<false>(pu, del, dvij, wi, wj, lam_ij, lam_ji, J);
-    const DPDRot::PairInertia &m = sp.inertia;
+    const double inv_mi = sweep.inv_mi[k], inv_mj = sweep.inv_mj[k];
 
-    double dvel_i[3] = {J[0] * m.inv_mi, J[1] * m.inv_mi, J[2] * m.inv_mi};
-    double dvel_j[3] = {-J[0] * m.inv_mj, -J[1] * m.inv_mj, -J[2] * m.inv_mj};
+    double dvel_i[3] = {J[0] * inv_mi, J[1] * inv_mi, J[2] * inv_mi};
+    double dvel_j[3] = {-J[0] * inv_mj, -J[1] * inv_mj, -J[2] * inv_mj};
     double dspin_i[3] = {0.0, 0.0, 0.0}, dspin_j[3] = {0.0, 0.0, 0.0};
     if (shear) {
       const double mom[3] = {del[1] * J[2] - del[2] * J[1], del[2] * J[0] - del[0] * J[2],
                              del[0] * J[1] - del[1] * J[0]};
-      const double si = lam_ij * m.inv_Ii, sj = lam_ji * m.inv_Ij;
+      const double si = lam_ij * sweep.inv_Ii[k], sj = lam_ji * sweep.inv_Ij[k];
       for (int d = 0; d < 3; d++) {
         dspin_i[d] = -si * mom[d];
         dspin_j[d] = -sj * mom[d];
@@ -885,26 +885,27 @@ void FixShardlowRot::sweep_block(int n, double dt)
     }
     kick(ci, dvel_i, dspin_i);
     kick(cj, dvel_j, dspin_j);
-    if (VIRIAL) tally_virial(ci, cj, del, J, inv_dt);
+    if (VIRIAL) tally_virial(ci, cj, del, J, inv_dt, part, tally);
   }
 }
 
 /* the impulse over the step acts as the mean force J/dt along r_ij; each pair is swept
-   once, on one rank, and each canonical copy gets half of it */
+   once, on one rank, and each canonical copy gets half of it. The global sums go to the
+   work item's share (part, tally's global and type rows). */
 void FixShardlowRot::tally_virial(int ci, int cj, const double *del, const double *J,
-                                  double inv_dt)
+                                  double inv_dt, double *part, const DPDRotAsym::Tally &tally)
 {
   const double w[6] = {del[0] * J[0] * inv_dt, del[1] * J[1] * inv_dt, del[2] * J[2] * inv_dt,
                        del[0] * J[1] * inv_dt, del[0] * J[2] * inv_dt, del[1] * J[2] * inv_dt};
   if (vflag_global)
-    for (int k = 0; k < 6; k++) virial[k] += w[k];
+    for (int k = 0; k < 6; k++) part[k] += w[k];
   if (vflag_atom)
     for (int k = 0; k < 6; k++) {
       vatom[ci][k] += 0.5 * w[k];
       vatom[cj][k] += 0.5 * w[k];
     }
-  asym(ci, cj, atom->nlocal, 1, J[0] * inv_dt, J[1] * inv_dt, J[2] * inv_dt, del[0], del[1],
-       del[2]);
+  tally(ci, cj, atom->nlocal, 1, J[0] * inv_dt, J[1] * inv_dt, J[2] * inv_dt, del[0], del[1],
+        del[2]);
 }
 
 int FixShardlowRot::pack_forward_comm(int n, int *list_, double *buf, int pbc_flag, int *pbc)

@@ -18,13 +18,14 @@ PairStyle(dpd/rot,PairDPDRot);
 #include "dpd_rot_noise.h"
 #include "dpdrot_asym_virial.h"
 #include "dpdrot_cells.h"
+#include "dpdrot_contracts.h"
 
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class PairDPDRot : public Pair {
+class PairDPDRot : public Pair, public DPDRot::SweptPair, public DPDRotAsym::Source {
  public:
   PairDPDRot(class LAMMPS *);
   ~PairDPDRot() override;
@@ -56,50 +57,42 @@ class PairDPDRot : public Pair {
   // true if any type pair carries shear friction (torques possible)
   bool any_shear() const;
 
-  // The contract with fix shardlow/rot, which integrates the friction and noise of every
-  // pair exactly. Its init() calls use_conservative_only(): from then until this style's
-  // next init_style(), compute() adds the conservative forces only. It reads what it
-  // needs through a View, valid until the next init.
-  void use_conservative_only() { conservative_only = true; }
-  struct View {
-    const DPDRot::PairCoeffs *coeffs;    // per type pair, flat (ntypes+1)^2
-    const DPDRot::Kind *kinds;
-    int stride;                          // ntypes + 1
-    double kT;                           // boltz T, energy units
-    int seed;
-
-    const DPDRot::PairCoeffs &coeff(int itype, int jtype) const
-    {
-      return coeffs[itype * stride + jtype];
-    }
-    DPDRot::Kind kind(int itype, int jtype) const { return kinds[itype * stride + jtype]; }
-  };
-  View view() const;
+  // The contract with fix shardlow/rot (DPDRot::SweptPair, dpdrot_contracts.h), which
+  // integrates the friction and noise of every pair exactly.
+  void use_conservative_only() override { conservative_only = true; }
+  using View = DPDRot::PairView;
+  View view() const override;
   // this style's own half list (per-type cells, dpdrot_cells.h), refreshed by compute()
   // after every neighbor build; nullptr where the style uses LAMMPS's list (init_style)
-  class NeighList *own_neighbor_list() const { return own_list_active ? own_list : nullptr; }
-  // with the own list, fix shardlow/rot on several ranks asks (in its init) for a second
-  // one from the same cells: every pair of two copies, owned or ghost, once, in either
-  // order (ghost_neighbor_list(), refreshed with the half list)
-  void request_ghost_pairs() { ghost_pairs_requested = true; }
-  class NeighList *ghost_neighbor_list() const { return ghost_pairs_requested ? own_ghost_list : nullptr; }
+  class NeighList *own_neighbor_list() const override
+  {
+    return own_list_active ? own_list : nullptr;
+  }
+  void request_ghost_pairs() override { ghost_pairs_requested = true; }
+  class NeighList *ghost_neighbor_list() const override
+  {
+    return ghost_pairs_requested ? own_ghost_list : nullptr;
+  }
 
   // The contract with computes pressure/rot and stress/rot/atom, the stress of noncentral
-  // forces: their init() asks for the antisymmetric part A of the virial
-  // (dpdrot_asym_virial.h), DPDRotAsym::GLOBAL and/or PERATOM. From then until this
+  // forces (DPDRotAsym::Source): their init() asks for the antisymmetric part A of the
+  // virial (dpdrot_asym_virial.h), DPDRotAsym::GLOBAL and/or PERATOM. From then until this
   // style's next init_style(), compute() tallies A on the steps it tallies the virial
   // (vflag_global, vflag_atom), beside it; fix shardlow/rot follows the same request for
   // its impulses. Without a request nothing is tallied: forces and the loop without
   // virial do not change.
-  void request_asymmetric_virial(int which) { asym_request |= which; }
-  int asymmetric_request() const { return asym_request; }
+  void request_asymmetric_virial(int which) override { asym_request |= which; }
+  int asymmetric_request() const override { return asym_request; }
   // this rank's A of the last compute() (xy, xz, yz), and per atom (rows of 3, local
   // atoms, ghosts too with newton_pair); valid on the steps they were tallied
-  const double *asymmetric_virial() const { return asym_virial; }
-  const double *asymmetric_vatom() const { return asym_vatom.empty() ? nullptr : asym_vatom.data(); }
+  const double *asymmetric_virial() const override { return asym_virial; }
+  const double *asymmetric_vatom() const override
+  {
+    return asym_vatom.empty() ? nullptr : asym_vatom.data();
+  }
   // this rank's virial per type pair (DPDRotAsym::BYTYPE request; rows of NTYPEROW, see
   // DPDRotAsym::Tally), valid on the steps the global virial was tallied
-  const double *type_virial() const { return type_vir.empty() ? nullptr : type_vir.data(); }
+  const double *type_virial() const override { return type_vir.empty() ? nullptr : type_vir.data(); }
 
  protected:
   double temperature, cut_global;    // T in temperature units: kT = boltz T

@@ -749,6 +749,10 @@ TEST(Lanes, CoefficientLanesMatchScalar)
       UpdateLanes L;
       L.resize(n);
       std::vector<PairUpdate> ref(n);
+      // each lane its own pair (in reverse order: gathered by index) and type pair
+      std::vector<int> pair(n), mode(n);
+      std::vector<ModeConstants> modes(n);
+      std::vector<double> mu_par(n), inv_mu_par(n), mu_rot(n);
       for (int a = 0; a < n; a++) {
         const TypePair &t = types[a % 3];
         const bool shear = a % 4 != 0;
@@ -774,16 +778,24 @@ TEST(Lanes, CoefficientLanesMatchScalar)
         L.dy[a] = p.del[1];
         L.dz[a] = p.del[2];
         L.rsq[a] = p.rsq;
-        L.set_constants(a, mode_constants(c, kind.shear, kT, dt),
-                        inertia_constants(m, kind.shear, p.lam_ij));
+        const int k = n - 1 - a;
+        pair[a] = k;
+        mode[k] = a;
+        modes[a] = mode_constants(c, kind.shear, kT, dt);
+        const InertiaConstants mc = inertia_constants(m, kind.shear, p.lam_ij);
+        mu_par[k] = mc.mu_par;
+        inv_mu_par[k] = mc.inv_mu_par;
+        mu_rot[k] = mc.mu_rot;
         L.xi_par[a] = p.xi_par;
         L.xi0[a] = p.xi[0];
         L.xi1[a] = p.xi[1];
         L.xi2[a] = p.xi[2];
       }
-      if (env == ENV_ONE) pair_update_lanes<ENV_ONE>(n, kT, dt, L);
-      else if (env == ENV_HALF) pair_update_lanes<ENV_HALF>(n, kT, dt, L);
-      else pair_update_lanes<ENV_QUARTER>(n, kT, dt, L);
+      const LaneSources src = {pair.data(), mode.data(), modes.data(), mu_par.data(),
+                               inv_mu_par.data(), mu_rot.data()};
+      if (env == ENV_ONE) pair_update_lanes<ENV_ONE>(n, kT, dt, src, L);
+      else if (env == ENV_HALF) pair_update_lanes<ENV_HALF>(n, kT, dt, src, L);
+      else pair_update_lanes<ENV_QUARTER>(n, kT, dt, src, L);
       for (int a = 0; a < n; a++) {
         PairUpdate got;
         L.get(a, got);
