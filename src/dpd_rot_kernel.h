@@ -35,6 +35,29 @@ namespace DPDRot {
 
 // Conservative force law: none, standard DPD (eq 5), exponential colloid (eq 12).
 enum Conservative : uint8_t { CONS_NONE, CONS_LINEAR, CONS_EXP };
+// What pair_coeff knows of each law, one row per law in enum order: the keyword that
+// selects it after the cutoff ("" for none: the default), the values the keyword takes
+// (the steepness b of the exponential law, eq 12).
+struct ForceLawTraits {
+  Conservative law;
+  const char *keyword;
+  int nvalues;
+};
+constexpr ForceLawTraits FORCE_LAWS[] = {
+    {CONS_NONE, "", 0},       // F = 0 (a = 0)
+    {CONS_LINEAR, "", 0},     // F = a (1 - r/rc)
+    {CONS_EXP, "exp", 1},     // F = a (exp(-b r/rc) - exp(-b)) / (1 - exp(-b))
+};
+static_assert(FORCE_LAWS[CONS_NONE].law == CONS_NONE && FORCE_LAWS[CONS_LINEAR].law == CONS_LINEAR &&
+                  FORCE_LAWS[CONS_EXP].law == CONS_EXP,
+              "FORCE_LAWS is indexed by Conservative");
+constexpr const ForceLawTraits &force_law_traits(Conservative law) { return FORCE_LAWS[law]; }
+// the law of a type pair's coefficients: none without amplitude, exponential with a
+// steepness b > 0 (its keyword's value), else linear
+constexpr Conservative force_law(double a, double b)
+{
+  return a == 0.0 ? CONS_NONE : b > 0.0 ? CONS_EXP : CONS_LINEAR;
+}
 // Envelope exponent s of f(r) = (1 - r/rc)^s: the common values avoid pow().
 enum Envelope : uint8_t { ENV_ONE, ENV_HALF, ENV_QUARTER, ENV_GENERAL };
 
@@ -114,7 +137,7 @@ struct Kind {
   static Kind of(const PairCoeffs &c)
   {
     Kind k;
-    if (c.a != 0.0) k.cons = c.b > 0.0 ? CONS_EXP : CONS_LINEAR;
+    k.cons = force_law(c.a, c.b);
     if (c.s == 1.0) k.env = ENV_ONE;
     else if (c.s == 0.5) k.env = ENV_HALF;
     else if (c.s == 0.25) k.env = ENV_QUARTER;

@@ -232,23 +232,30 @@ void PairDPDRot::coeff(int narg, char **arg)
   if (gammaS_one < 0.0) error->all(FLERR, "Pair dpd/rot gammaS {} must be >= 0", arg[4]);
   if (s_one <= 0.0) error->all(FLERR, "Pair dpd/rot envelope exponent s {} must be > 0", arg[5]);
 
+  // the law's keyword (DPDRot::FORCE_LAWS) or none after the optional cutoff
+  auto law_keyword = [](const char *word) -> const DPDRot::ForceLawTraits * {
+    for (const auto &law : DPDRot::FORCE_LAWS)
+      if (law.keyword[0] && strcmp(word, law.keyword) == 0) return &law;
+    return nullptr;
+  };
   double cut_one = cut_global;
-  double b_one = 0.0;    // b > 0 selects the exponential law
+  double b_one = 0.0;    // b > 0 selects the exponential law (DPDRot::force_law)
   int iarg = 6;
-  if (iarg < narg && strcmp(arg[iarg], "exp") != 0) {
+  if (iarg < narg && !law_keyword(arg[iarg])) {
     cut_one = utils::numeric(FLERR, arg[iarg], false, lmp);
     if (cut_one <= 0.0) error->all(FLERR, "Pair dpd/rot cutoff {} must be > 0", arg[iarg]);
     iarg++;
   }
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "exp") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff (dpd/rot) exp", error);
+    const DPDRot::ForceLawTraits *law = law_keyword(arg[iarg]);
+    if (!law) error->all(FLERR, "Unknown pair_coeff (dpd/rot) keyword: {}", arg[iarg]);
+    if (iarg + 1 + law->nvalues > narg)
+      utils::missing_cmd_args(FLERR, fmt::format("pair_coeff (dpd/rot) {}", law->keyword), error);
+    if (law->law == DPDRot::CONS_EXP) {
       b_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (b_one <= 0.0) error->all(FLERR, "Pair dpd/rot exp b {} must be > 0", arg[iarg + 1]);
-      iarg += 2;
-    } else {
-      error->all(FLERR, "Unknown pair_coeff (dpd/rot) keyword: {}", arg[iarg]);
     }
+    iarg += 1 + law->nvalues;
   }
 
   int count = 0;
@@ -520,9 +527,10 @@ void PairDPDRot::read_restart_settings(FILE *fp)
 
 /* ---------------------------------------------------------------------- */
 
+/* the law's keyword and value where it is not the default (the steepness b selects it) */
 static void print_coeff_tail(FILE *fp, double b)
 {
-  if (b > 0.0) fprintf(fp, " exp %.15g", b);
+  if (b > 0.0) fprintf(fp, " %s %.15g", DPDRot::force_law_traits(DPDRot::CONS_EXP).keyword, b);
   fputc('\n', fp);
 }
 
