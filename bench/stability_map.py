@@ -20,11 +20,12 @@ sys.path.insert(0, str(REPO / "python"))
 
 from dpdrot import Build, parse_thermo, run_deck  # noqa: E402
 from dpdrot.decks import MIXTURE_PAIRS, mixture  # noqa: E402
+from dpdrot.params import INERTIA_FACTOR  # noqa: E402
 
 DTS = {"mvv/rot": [1e-4, 2e-4, 3e-4, 5e-4],
        "shardlow/rot": [1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 5e-3]}
 GAMMAS = [450.0, 900.0, 1800.0]
-INERTIA = [0.1, 0.4, 1.0]
+INERTIA = [0.1, INERTIA_FACTOR, 1.0]      # about the solid sphere's, both fixes' default
 
 
 def deck(build, integrator, dt, gammaS, k, sim_time):

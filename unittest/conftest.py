@@ -56,6 +56,31 @@ def run_example(name, tmp_path, mode="quick", nprocs="2", timeout=3600):
     return proc.stdout
 
 
+def check_csv(path, columns, rows, series=None):
+    """An example's CSV holds `columns`, each with a finite value (a string column: a
+    non-empty one), in `rows` rows; series = (column, count): that column takes `count`
+    distinct values (the cases or curves). Returns read_csv of it."""
+    from dpdrot import read_csv
+    assert path.exists(), path
+    data = read_csv(path)
+    missing = [c for c in columns if c not in data]
+    assert not missing, (path.name, missing, list(data))
+    for c in columns:
+        v = data[c]
+        assert (np.isfinite(v).any() if v.dtype.kind == "f" else any(v)), (path.name, c)
+    assert len(data[columns[0]]) == rows, (path.name, len(data[columns[0]]), rows)
+    if series:
+        column, count = series
+        assert len(set(data[column])) == count, (path.name, column, sorted(set(data[column])))
+    return data
+
+
+def check_figure(folder, name, columns, rows, series=None):
+    """An example's figure: name.png exists and name.csv passes check_csv."""
+    assert (folder / f"{name}.png").exists(), name
+    return check_csv(folder / f"{name}.csv", columns, rows, series)
+
+
 def open_cluster_deck(plugin, integrator):
     """A non-periodic cluster of solvent and three colloids with net rotation."""
     return f"""plugin load {plugin}
@@ -91,7 +116,8 @@ run 1000
 
 
 def check_angular_momentum(build, tmp_path, integrator):
-    # non-periodic box: orbital (m r x v) plus spin (I omega, I = 0.4 m R^2) is conserved
+    # non-periodic box: orbital (m r x v) plus spin (I omega, I = INERTIA_FACTOR m R^2) is
+    # conserved
     th = parse_thermo(run_deck(open_cluster_deck(build.plugin, integrator), tmp_path).stdout)[-1]
     L = np.stack([th["c_L[1]"], th["c_L[2]"], th["c_L[3]"]], axis=1)
     scale = np.linalg.norm(L[0])

@@ -6,6 +6,14 @@ import pytest
 from dpdrot import (block_average, centre_fit, correlated_mean, diffusion_coefficient,
                     fold_halves, local_shear_rate, local_viscosity, sphere_volume_fraction,
                     msd_multi_origin, parse_thermo, rdf, rpf_shear_stress, rpf_viscosity)
+from dpdrot.flow import channel_halves
+
+# a mean of random draws against its known value: 3 of its SE (0.3 % false alarms)
+SIGMAS = 3
+# closed-form answers (fits of exact data, sums of exact kernels, root finding): round-off
+EXACT_REL_TOL = 1e-9
+# the cubic spline's central differences of an exact parabola: its round-off and end effects
+SPLINE_TOL = 1e-6
 
 
 def test_block_average_of_correlated_series():
@@ -95,8 +103,8 @@ def test_rpf_fit_recovers_viscosity_from_noisy_profile():
     L, rho, g, eta, drift = 20.0, 3.0, 0.05, 3.7, 0.02
     y = (np.arange(80) + 0.5) * L / 80
     H = L / 2
-    s = np.where(y < H, y, y - H)
-    v = np.where(y < H, 1, -1) * rho * g / (2 * eta) * s * (H - s) + drift
+    sign, s = channel_halves(y, L)
+    v = sign * rho * g / (2 * eta) * s * (H - s) + drift
     fits = [rpf_viscosity(y, v + rng.normal(scale=0.01, size=y.size), L, rho, g)
             for _ in range(50)]
     etas = np.array([f.eta for f in fits])
@@ -105,14 +113,14 @@ def test_rpf_fit_recovers_viscosity_from_noisy_profile():
     assert fits[0].residual == pytest.approx(0.01, rel=0.3)
     # a Newtonian profile's centre curvature gives the same viscosity
     eta0, vc = centre_fit(y, v, centre=H / 2, halfwidth=H / 3, rho=rho, g=g)
-    assert eta0 == pytest.approx(eta, rel=1e-9)
-    assert vc == pytest.approx(rho * g * H * H / (8 * eta) + drift, rel=1e-9)
+    assert eta0 == pytest.approx(eta, rel=EXACT_REL_TOL)
+    assert vc == pytest.approx(rho * g * H * H / (8 * eta) + drift, rel=EXACT_REL_TOL)
 
 
 def test_local_shear_rate_and_stress():
     y = np.linspace(0, 5, 51)
     r, rate = local_shear_rate(y, 0.3 * y**2, spacing=0.1)
-    assert np.allclose(rate, 0.6 * r, rtol=1e-6, atol=1e-6)
+    assert np.allclose(rate, 0.6 * r, rtol=SPLINE_TOL, atol=SPLINE_TOL)
     assert np.allclose(rpf_shear_stress([0.0, 2.5, 5.0, 7.5], 10.0, 3.0, 0.1), [0.75, 0.0, 0.75, 0.0])
 
 
@@ -126,9 +134,9 @@ def synthetic_rpf(shear_rate_of_stress, box_height=20.0, rho=3.0, g=0.05, nbins=
     u = np.linspace(0, H / 2, 4001)
     rate = shear_rate_of_stress(rho * g * u)
     v_of_u = cumulative_trapezoid(rate[::-1], u, initial=0)[::-1]   # 0 at the edge u = H/2
-    s = np.where(y < H, y, y - H)
+    sign, s = channel_halves(y, box_height)
     v = np.interp(np.abs(s - H / 2), u, v_of_u)
-    return y, np.where(y < H, v, -v), rho, g
+    return y, sign * v, rho, g
 
 
 @pytest.mark.parametrize("law", ["power", "cross"])
@@ -171,8 +179,8 @@ def test_fold_symmetry_p_is_calibrated_and_sees_an_asymmetry():
     rng = np.random.default_rng(7)
     draws = 2000
     p = np.array([fold_symmetry_p(rng.poisson(3.0, 40), 0.5, 2.0) for _ in range(draws)])
-    assert abs(np.mean(p < 0.01) - 0.01) < 3 * np.sqrt(0.01 * 0.99 / draws)
-    assert abs(np.mean(p < 0.5) - 0.5) < 3 * np.sqrt(0.25 / draws)
+    assert abs(np.mean(p < 0.01) - 0.01) < SIGMAS * np.sqrt(0.01 * 0.99 / draws)
+    assert abs(np.mean(p < 0.5) - 0.5) < SIGMAS * np.sqrt(0.25 / draws)
     rate = np.r_[np.full(20, 16.0), np.full(20, 8.0)]
     p = np.array([fold_symmetry_p(rng.poisson(rate), 0.5, 2.0) for _ in range(200)])
     assert np.mean(p < 0.001) > 0.95
@@ -199,8 +207,8 @@ def test_fold_contrasts_p_on_correlated_blocks():
     flat = np.full(40, 4.0)
     draws = 300
     p = np.array([fold_contrasts_p(blocks(flat), 0.5, 2.0)[0] for _ in range(draws)])
-    assert abs(np.mean(p < 0.01) - 0.01) < 3 * np.sqrt(0.01 * 0.99 / draws)
-    assert abs(np.mean(p < 0.5) - 0.5) < 3 * np.sqrt(0.25 / draws)
+    assert abs(np.mean(p < 0.01) - 0.01) < SIGMAS * np.sqrt(0.01 * 0.99 / draws)
+    assert abs(np.mean(p < 0.5) - 0.5) < SIGMAS * np.sqrt(0.25 / draws)
     tilted = np.r_[np.full(20, 4.8), np.full(20, 4.0)]
     assert all(fold_contrasts_p(blocks(tilted), 0.5, 2.0)[0] < 0.001 for _ in range(10))
     assert np.mean([fold_contrasts_p(blocks(flat, c=0.98), 0.5, 2.0)[1] for _ in range(20)]) > 0.2
@@ -213,8 +221,8 @@ def test_fold_halves_and_sphere_volume_fraction():
     gives the sphere's cross-section profile; phi integrates to N V_sphere / area."""
     y = (np.arange(40) + 0.5) * 0.5
     H = 10.0
-    s = np.where(y < H, y, y - H)
-    v = np.where(y < H, 1, -1) * s * (H - s)
+    sign, s = channel_halves(y, 2 * H)
+    v = sign * s * (H - s)
     s_fold, mean, spread = fold_halves(y, v, 20.0, parity=-1)
     assert np.allclose(mean, (s_fold * (H - s_fold))) and np.allclose(spread, 0)
     assert fold_halves(y, v + 0.1 * (y < 5), 20.0, parity=-1)[2].max() > 0.04
@@ -227,7 +235,7 @@ def test_fold_halves_and_sphere_volume_fraction():
     one = np.zeros(200)
     one[100] = 1.0 / 0.1                     # one centre per unit area in a bin of 0.1
     phi = sphere_volume_fraction(yb, one, R, period)
-    assert phi.sum() * 0.1 == pytest.approx(4 / 3 * np.pi * R**3, rel=1e-9)
+    assert phi.sum() * 0.1 == pytest.approx(4 / 3 * np.pi * R**3, rel=EXACT_REL_TOL)
     assert phi[100] == pytest.approx(np.pi * (R**2 - 0.05**2 / 3) , rel=1e-3)
     assert phi[np.abs(yb - yb[100]) > R + 0.1].max() == 0
 
@@ -266,7 +274,7 @@ def test_hydrodynamic_references():
     assert hasimoto_factor(0.1, 100.0) - 1 == pytest.approx(2.837 * 0.1 / 100, rel=0.01)
     for L in (8.0, 12.0, None):
         K = 1.0 if L is None else hasimoto_factor(R, L)
-        assert drag_radius(6 * np.pi * eta * R * K, eta, L) == pytest.approx(R, rel=1e-9)
+        assert drag_radius(6 * np.pi * eta * R * K, eta, L) == pytest.approx(R, rel=EXACT_REL_TOL)
     assert torque_radius(8 * np.pi * eta * R**3, eta) == pytest.approx(R)
     # Yeh-Hummer and Hasimoto agree to leading order: kT/(6 pi eta R K) + xi kT/(6 pi eta L)
     L = 50.0
@@ -324,7 +332,7 @@ def test_empirical_viscosities_and_lees_edwards_estimate():
         errs.append(de)
     expected = sd / rate / np.sqrt(n)
     assert np.mean(errs) == pytest.approx(expected, rel=0.1)
-    assert np.mean(ests) == pytest.approx(eta, abs=3 * expected / np.sqrt(30))
+    assert np.mean(ests) == pytest.approx(eta, abs=SIGMAS * expected / np.sqrt(30))
     r, dr = ratio_error(6.0, 0.3, 2.0, 0.1)
     assert r == 3.0 and dr == pytest.approx(3.0 * np.hypot(0.05, 0.05))
 
@@ -351,6 +359,6 @@ def test_relaxation_fit_and_first_crossing():
     t = np.arange(0, 2000, 20.0)
     x = 1.3 - 0.3 * np.exp(-t / 300) + 0.01 * rng.normal(size=t.size)
     x_inf, x_se, tau, tau_se = relaxation_fit(t, x)
-    assert abs(tau - 300) < 3 * tau_se and abs(x_inf - 1.3) < 3 * x_se
+    assert abs(tau - 300) < SIGMAS * tau_se and abs(x_inf - 1.3) < SIGMAS * x_se
     s = np.linspace(0, 5, 21)
-    assert abs(first_crossing(s, 0.8 + 0.2 * s / 1.5) - 1.5) < 1e-9
+    assert abs(first_crossing(s, 0.8 + 0.2 * s / 1.5) - 1.5) < EXACT_REL_TOL

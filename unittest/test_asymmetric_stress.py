@@ -23,6 +23,18 @@ DT = 0.001
 STEPS = 3
 # pxx pyy pzz pxy pxz pyz pyx pzx pzy: the transposed components 7-9 of 4-6, and the
 # component of sum r x F (= -sum of the pair torques) that each difference is, with its sign
+# round-off: the same terms summed in another grouping (per atom against global, the types'
+# rows against the whole); in another order over the atoms (the per-atom sums, the
+# antisymmetric parts); the angular momentum identity through spin differences of 3 steps
+SUM_TOL, REORDERED_SUM_TOL, ANGULAR_MOMENTUM_TOL = 1e-12, 1e-10, 1e-9
+# a part "carries stress": above round-off by far (the test can fail)
+NONZERO = 1e-6
+# Lees-Edwards solvent: p_xy and p_yx agree within 3 SE and 2 % of p_yx; eta within 3 SE
+# of ETA_S (its own error a small fraction of this run's, doc/calibration.md); frozen spins:
+# -<p_yx>/rate against RPF within 3 combined SE, and p_xy 10 SE off it (the test sees it)
+STRESS_SIGMAS, XY_YX_REL_TOL = 3, 0.02
+FROZEN_PXY_SIGMAS = 10
+
 TRANSPOSED = {3: 6, 4: 7, 5: 8}
 AXIS_SIGN = {3: (2, 1.0), 4: (1, -1.0), 5: (0, 1.0)}
 
@@ -94,7 +106,7 @@ def check_identities(out, th, integrator):
     assert np.array_equal(s9[:, :6], s6)
     total = s9.sum(axis=0)
     sum_err = np.abs(total + V[-1] * pr[-1]).max() / (V[-1] * scale)
-    assert sum_err < 1e-12, (total, -V[-1] * pr[-1])
+    assert sum_err < SUM_TOL, (total, -V[-1] * pr[-1])
 
     # angular momentum: A_ab V = (p_ab - p_ba) V / nktv2p (lj: 1) is a component of
     # sum r x F over pairs. Pair forces: minus the total pair torque. The sweep of fix
@@ -112,7 +124,7 @@ def check_identities(out, th, integrator):
         # the antisymmetric part is large here: the test can fail
         assert np.abs(pr[:, ab] - pr[:, ba]).max() > 0.1 * np.abs(pr[:, ab]).max()
         worst = max(worst, np.abs(lhs - rhs).max() / np.abs(rhs).max())
-    assert worst < 1e-9, worst
+    assert worst < ANGULAR_MOMENTUM_TOL, worst
     return sum_err, worst
 
 
@@ -204,11 +216,11 @@ run {steps}
           f"{eta_xy_se:.2g}), ETA_S = {ETA_S}")
     # the two shear components: equal on average (their difference is minus the mean torque
     # per volume, a time derivative of the spin angular momentum)
-    assert abs(diff.mean) < 3 * diff.sem, diff
-    assert abs(diff.mean) < 0.02 * abs(syx.mean)
+    assert abs(diff.mean) < STRESS_SIGMAS * diff.sem, diff
+    assert abs(diff.mean) < XY_YX_REL_TOL * abs(syx.mean)
     # the momentum flux gives the shipped viscosity (whose own error, doc/calibration.md,
     # is a small fraction of this run's)
-    assert abs(eta - ETA_S) < 3 * eta_se, (eta, eta_se)
+    assert abs(eta - ETA_S) < STRESS_SIGMAS * eta_se, (eta, eta_se)
 
 
 def test_frozen_spins_momentum_flux_is_the_profile_viscosity(build, tmp_path):
@@ -238,9 +250,9 @@ run {round(40 / dt)}
     print(f"\nMEASURED frozen spins, L = {L}, dt {dt}: RPF eta = {eta_rpf:.4g} +- {eta_rpf_se:.2g};"
           f" Lees-Edwards -<p_yx>/rate = {eta_yx:.4g} +- {eta_yx_se:.2g}, -<p_xy>/rate = "
           f"{eta_xy:.4g} +- {eta_xy_se:.2g}")
-    assert abs(eta_yx - eta_rpf) < 3 * se, (eta_yx, eta_rpf, se)
+    assert abs(eta_yx - eta_rpf) < STRESS_SIGMAS * se, (eta_yx, eta_rpf, se)
     # and the stored component is far from it: the test sees the difference
-    assert eta_yx - eta_xy > 10 * np.hypot(eta_yx_se, eta_xy_se)
+    assert eta_yx - eta_xy > FROZEN_PXY_SIGMAS * np.hypot(eta_yx_se, eta_xy_se)
 
 
 @pytest.fixture(scope="module")
@@ -296,30 +308,30 @@ run {STEPS}
     fix = np.stack([th[f"c_pf[{k}]"] for k in range(1, 10)], axis=1)
     total = row[1] + row[2] + row[3]
     scale = np.abs(pair).max() + np.abs(fix).max()
-    assert np.abs(total[:, :9] - pair).max() < 1e-12 * scale
-    assert np.abs(total[:, 9:18] - fix).max() < 1e-12 * scale
+    assert np.abs(total[:, :9] - pair).max() < SUM_TOL * scale
+    assert np.abs(total[:, 9:18] - fix).max() < SUM_TOL * scale
     shardlow = integrator == "shardlow/rot"
     for r in (1, 2, 3):
         whole, normal = row[r][:, :18], row[r][:, 18:]
         # every type pair carries stress here (the test can fail), the fix only with shardlow
-        assert np.abs(whole[:, :9]).max() > 1e-6 * scale, r
-        assert (np.abs(whole[:, 9:]).max() > 1e-6 * scale) == shardlow
+        assert np.abs(whole[:, :9]).max() > NONZERO * scale, r
+        assert (np.abs(whole[:, 9:]).max() > NONZERO * scale) == shardlow
         # a central force has a symmetric virial: the antisymmetric part is all noncentral
         for source in (0, 9):       # the pair style's columns, the fix's
             def anti(block):
                 return block[:, source + 3:source + 6] - block[:, source + 6:source + 9]
-            assert np.abs(anti(whole) - anti(normal)).max() < 1e-10 * scale, (r, source)
+            assert np.abs(anti(whole) - anti(normal)).max() < REORDERED_SUM_TOL * scale, (r, source)
         # conservative forces are central (pair columns under shardlow); gammaS = 0 leaves
         # no noncentral force between its types
         sheared = not (variant == "no cs shear" and r == 2)
         if shardlow:
-            assert np.abs(normal[:, :9]).max() < 1e-12 * scale, r
-            assert (np.abs(normal[:, 9:]).max() > 1e-6 * scale) == sheared, r
+            assert np.abs(normal[:, :9]).max() < SUM_TOL * scale, r
+            assert (np.abs(normal[:, 9:]).max() > NONZERO * scale) == sheared, r
         else:
-            assert (np.abs(normal[:, :9]).max() > 1e-6 * scale) == sheared, r
+            assert (np.abs(normal[:, :9]).max() > NONZERO * scale) == sheared, r
     # the per-atom sums: -(sum over type-1 atoms) / V = ss + cs / 2, type 2: cc + cs / 2
     per = {r: row[r][:, :9] + row[r][:, 9:18] for r in (1, 2, 3)}
     sol = -np.stack([th[f"c_ssol[{k}]"] for k in range(1, 10)], axis=1) / V
     col = -np.stack([th[f"c_scol[{k}]"] for k in range(1, 10)], axis=1) / V
-    assert np.abs(sol - (per[1] + per[2] / 2)).max() < 1e-10 * scale, (sol, per[1] + per[2] / 2)
-    assert np.abs(col - (per[3] + per[2] / 2)).max() < 1e-10 * scale
+    assert np.abs(sol - (per[1] + per[2] / 2)).max() < REORDERED_SUM_TOL * scale, sol
+    assert np.abs(col - (per[3] + per[2] / 2)).max() < REORDERED_SUM_TOL * scale

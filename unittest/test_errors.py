@@ -9,6 +9,7 @@ import signal
 import pytest
 
 from dpdrot import run_deck
+from dpdrot.params import INERTIA_FACTOR
 
 
 def box(style="sphere", comm="comm_modify vel yes", L=4, extra=""):
@@ -159,14 +160,14 @@ CASES = [
     ("shardlow_inertia_missing", ROT_OK + "fix s all shardlow/rot inertia\n", "missing argument"),
     # one inertia factor: the integrators'; the keyword may only repeat it
     ("shardlow_inertia_mismatch_mvv", ROT_OK + "fix s all shardlow/rot inertia 0.5\n"
-     "fix 1 all mvv/rot\n", "Fix shardlow/rot inertia 0.5 does not match the inertia factor 0.4 "
-     "of fix 1 (mvv/rot)"),
+     "fix 1 all mvv/rot\n", "Fix shardlow/rot inertia 0.5 does not match the inertia factor "
+     f"{INERTIA_FACTOR} of fix 1 (mvv/rot)"),
     ("shardlow_inertia_mismatch_nve_sphere", ROT_OK + "fix s all shardlow/rot inertia 0.5\n"
-     "fix 1 all nve/sphere\n", "inertia 0.5 does not match the inertia factor 0.4 of fix 1 "
-     "(nve/sphere)"),
+     "fix 1 all nve/sphere\n", f"inertia 0.5 does not match the inertia factor {INERTIA_FACTOR}"
+     " of fix 1 (nve/sphere)"),
     ("shardlow_integrators_disagree", ROT_OK + "group a type 1\ngroup b type 2\n"
      "fix s all shardlow/rot\nfix 1 a mvv/rot inertia 0.5\nfix 2 b nve/sphere\n",
-     "fixes 1 and 2 integrate spins with different inertia factors 0.5 and 0.4"),
+     f"fixes 1 and 2 integrate spins with different inertia factors 0.5 and {INERTIA_FACTOR}"),
     ("shardlow_nospin_missing", ROT_OK + "fix s all shardlow/rot nospin\n",
      "Illegal fix shardlow/rot nospin command: missing argument"),
     ("shardlow_nospin_unknown_group", ROT_OK + "fix s all shardlow/rot nospin colloids\n",

@@ -9,6 +9,17 @@ from dpdrot import parse_thermo, read_last_dump, read_pair_table, run_deck
 from dpdrot.decks import MIXTURE_PAIRS, MIXTURE_PAIRS_OVERLAY, dump_positions, mixture
 
 A, B, RC = 30.0, 3.0, 1.6
+# round-off: the tabulated law, F and E at rc, fix adapt's half a; a sum repeated in another
+# grouping or order (fused against overlay, threads); the pressure's virial sums more terms
+ROUNDOFF = 1e-12
+REORDERED_TOL, PRESSURE_REL_TOL = 1e-10, 1e-8
+# central differences of E on the 2001-point grid, and F(0) from the first point at
+# r = 1e-6: both to 1e-5 of a
+GRADIENT_TOL = 1e-5
+# the third law: the total force of a random configuration vanishes to round-off; NVE at
+# dt 0.0025 conserves the energy per particle to 5e-5 kT over 20 000 steps (3e-5
+# measured, 8e-5 at dt 0.005)
+NET_FORCE_MAX, ENERGY_DRIFT_MAX = 1e-9, 5e-5
 
 
 def atomic_box(plugin, n=400, L=8.0, style="atomic"):
@@ -35,20 +46,19 @@ pair_write 1 2 2001 r 1e-6 {RC} table.txt EXP
     run_deck(deck, tmp_path)
     r, e, f = read_pair_table(tmp_path / "table.txt", "EXP")
     expect_f = A / (1 - np.exp(-B)) * (np.exp(-B * r / RC) - np.exp(-B))
-    assert np.allclose(f, expect_f, rtol=1e-12, atol=1e-12)
+    assert np.allclose(f, expect_f, rtol=ROUNDOFF, atol=ROUNDOFF)
     # central differences of the energy on the uniform grid
     h = r[1] - r[0]
     fd = -(e[2:] - e[:-2]) / (2 * h)
-    assert np.abs(fd - f[1:-1]).max() < 1e-5 * A
-    assert f[0] == pytest.approx(A, rel=1e-5)     # F(0) = a
-    assert abs(f[-1]) < 1e-12 and abs(e[-1]) < 1e-12    # F(rc) = E(rc) = 0
+    assert np.abs(fd - f[1:-1]).max() < GRADIENT_TOL * A
+    assert f[0] == pytest.approx(A, rel=GRADIENT_TOL)     # F(0) = a
+    assert abs(f[-1]) < ROUNDOFF and abs(e[-1]) < ROUNDOFF    # F(rc) = E(rc) = 0
 
 
 def test_third_law_and_energy_conservation(build, tmp_path):
     # random configuration: the total force vanishes; then NVE (no thermostat): after
-    # the overlaps of the random start have relaxed, dt = 0.0025 conserves the total
-    # energy to within 5e-5 kT per particle over 20000 steps (velocity Verlet: the
-    # error scales as dt^2; 3e-5 measured, 8e-5 at dt = 0.005)
+    # the overlaps of the random start have relaxed, velocity Verlet conserves the total
+    # energy (its error scales as dt^2)
     deck = atomic_box(build.plugin) + f"""pair_style exp/colloid {RC}
 pair_coeff * * {A} {B}
 compute fsum all reduce sum fx fy fz
@@ -65,13 +75,13 @@ run 20000
 """
     runs = parse_thermo(run_deck(deck, tmp_path).stdout)
     assert runs[0]["PotEng"][0] > 1.0     # the random start has real overlaps
-    assert runs[0]["v_fabs"][0] < 1e-9
+    assert runs[0]["v_fabs"][0] < NET_FORCE_MAX
     nve = runs[-1]
     drift = np.abs(nve["TotEng"] - nve["TotEng"][0]).max()
     print(f"\nMEASURED exp/colloid NVE energy drift per particle, dt=0.0025, 20000 steps: {drift:.2e}")
-    assert drift < 5e-5, drift
+    assert drift < ENERGY_DRIFT_MAX, drift
     assert np.ptp(nve["PotEng"]) > 0.01    # energy does flow between kinetic and potential
-    assert nve["v_fabs"].max() < 1e-9
+    assert nve["v_fabs"].max() < NET_FORCE_MAX
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
@@ -86,9 +96,9 @@ def test_overlay_equals_fused(build, tmp_path, nprocs):
                      parse_thermo(proc.stdout)[-1])
     (xf, tf), (xo, to) = out["fused"], out["overlay"]
     print(f"\nMEASURED fused vs overlay on {nprocs} rank(s): max dx {np.abs(xf[:, 1:4] - xo[:, 1:4]).max():.1e}")
-    assert np.abs(xf[:, 1:4] - xo[:, 1:4]).max() < 1e-10
-    assert np.allclose(tf["PotEng"], to["PotEng"], rtol=1e-10)
-    assert np.allclose(tf["Press"], to["Press"], rtol=1e-8)
+    assert np.abs(xf[:, 1:4] - xo[:, 1:4]).max() < REORDERED_TOL
+    assert np.allclose(tf["PotEng"], to["PotEng"], rtol=REORDERED_TOL)
+    assert np.allclose(tf["Press"], to["Press"], rtol=PRESSURE_REL_TOL)
 
 
 def test_omp_and_fix_adapt(build, tmp_path):
@@ -103,7 +113,7 @@ thermo_modify format float %.15g
     run_deck(deck, tmp_path / "omp", args=["-sf", "omp", "-pk", "omp", "2"])
     a = read_last_dump(tmp_path / "serial" / "final.dump")
     b = read_last_dump(tmp_path / "omp" / "final.dump")
-    assert np.abs(a - b).max() < 1e-10
+    assert np.abs(a - b).max() < REORDERED_TOL
     adapt = atomic_box(build.plugin) + f"""pair_style exp/colloid {RC}
 pair_coeff * * {A} {B}
 variable half equal {A / 2}
@@ -112,4 +122,4 @@ fix ad all adapt 1 pair exp/colloid a * * v_half
 run 0
 """
     runs = parse_thermo(run_deck(adapt, tmp_path / "adapt").stdout)
-    assert runs[-1]["E_pair"][0] == pytest.approx(runs[0]["E_pair"][0] / 2, rel=1e-12)
+    assert runs[-1]["E_pair"][0] == pytest.approx(runs[0]["E_pair"][0] / 2, rel=ROUNDOFF)

@@ -9,33 +9,50 @@ from dpdrot import read_csv
 from dpdrot.params import ETA_S
 from dpdrot.structure import carnahan_starling_contact
 
-from conftest import run_example
+from conftest import check_figure, run_example
+
+# Fig. 3 quick (doc/microstructure.md, "Measurements behind the test tolerances"): no pair
+# inside 1.8 R (the cc wall); the contact peak (1.8-2.6 R) within the window of every
+# quick-run value over Carnahan-Starling (0.78-2.02; phi 0.1's peak of 10 pairs a frame is
+# noisy); g beyond 4 R within 0.15 of 1 (measured at most 0.10 off)
+NO_PAIR_BELOW = 1.8
+CONTACT_RATIO_RANGE = (0.7, 2.7)
+FAR_G_TOL = 0.15
+# the calibration quick run against the records: 3 combined SE; the error bounds 1.8 x the
+# expected 10-block errors, 0.045 (drag) and 0.027 (torque), their 99.9 % point
+# (doc/calibration.md, "Realization spread of the quick run")
+RECORD_SIGMAS = 3
+DRAG_SE_MAX, TORQUE_SE_MAX = 0.08, 0.05
+# eta_s by RPF: 3 realization SDs of eta_s, 3 combined SE of Lees-Edwards; its error below
+# 3 % of eta_s, above the largest of 8 realizations' (0.070; doc/calibration.md)
+RPF_SIGMAS, RPF_SE_MAX_REL = 3, 0.03
+# Fig. 4 quick: each eta_r resolved to 0.3 (the rise and the Bicerano window below lose
+# their power beyond it); the rise and the std excess at 3 SE; Bicerano within 25 % beyond
+# 3 SE at L = 8, 100 time units (the L = 10 runs of doc/calibration.md are within a few %)
+ETA_R_SE_MAX = 0.3
+ETA_R_SIGMAS = 3
+BICERANO_REL_TOL = 0.25
 
 
 def test_fig03_colloid_rdf(build, tmp_path):
     out = run_example("fig03-colloid-rdf", tmp_path)
-    assert (tmp_path / "fig03.png").stat().st_size > 10000
-    data = read_csv(tmp_path / "fig03.csv")
+    # phi 0.1, 0.3, 0.5 (in.fig03 quick), 100 bins each (analyze.py: 20 per R to 5 R)
+    data = check_figure(tmp_path, "fig03", ["phi", "r_over_R", "g"], 3 * 100, series=("phi", 3))
     phis = np.unique(data["phi"])
-    assert len(phis) == 3
     peaks = []
     for phi in phis:
         keep = data["phi"] == phi
         x, g = data["r_over_R"][keep], data["g"][keep]
-        assert g[x < 1.8].max() == 0.0           # colloids never overlap
-        near = (x > 1.8) & (x < 2.6)
+        assert g[x < NO_PAIR_BELOW].max() == 0.0           # colloids never overlap
+        near = (x > NO_PAIR_BELOW) & (x < 2.6)
         peaks.append(g[near].max())
         # dispersed, not aggregated: the contact peak stays within a factor of the
-        # hard-sphere value. Measured in the quick run (production step, 40 time units
-        # from the disordered start) 1.47, 0.91, 0.78 of it at phi 0.1, 0.3, 0.5 (earlier
-        # mvv runs of 4 time units: 2.02, 0.94, 0.79; a soft wall lowers it at high phi,
-        # doc/calibration.md); the phi = 0.1 peak of 10 colloid pairs per frame is noisy
-        # (7 % per 5 blocks of frames): the window holds every value measured
+        # hard-sphere value (a soft wall lowers it at high phi)
         ratio = g[near].max() / carnahan_starling_contact(phi)
-        assert 0.7 < ratio < 2.7, (phi, ratio, out)
-        # beyond the first shells the structure decays towards the ideal gas; measured
-        # 1.05, 1.10 +- 0.01, 1.005 (at phi 0.3 the second shell still lies beyond r = 4 R)
-        assert abs(g[x > 4.0].mean() - 1.0) < 0.15, (phi, out)
+        assert CONTACT_RATIO_RANGE[0] < ratio < CONTACT_RATIO_RANGE[1], (phi, ratio, out)
+        # beyond the first shells the structure decays towards the ideal gas (at phi 0.3
+        # the second shell still lies beyond r = 4 R)
+        assert abs(g[x > 4.0].mean() - 1.0) < FAR_G_TOL, (phi, out)
     assert peaks[2] > peaks[1], peaks       # the contact peak grows towards dense packing
 
 
@@ -58,26 +75,28 @@ def test_calibration_quick(build, tmp_path):
     times the length are 1.8 times their expected values (the 99.9 % point of an error
     from 10 blocks)."""
     out = run_example("calibration", tmp_path)
+    # 12 quantities and, per step of the stability stage (3 in quick mode), stable and 4 kT
+    check_figure(tmp_path, "calibration", ["quantity", "parameter", "value", "stderr"],
+                 12 + 3 * 5)
     rows = by_quantity(tmp_path / "calibration.csv")
     drag, drag_se = rows["drag_ratio"]
     torque, torque_se = rows["torque_ratio"]
     # each against the step study's value, within 3 combined standard errors
     DRAG_RECORD, DRAG_RECORD_SE = 1.032, 0.019
     TORQUE_RECORD, TORQUE_RECORD_SE = 0.943, 0.021
-    assert abs(drag - DRAG_RECORD) < 3 * np.hypot(drag_se, DRAG_RECORD_SE), out
-    assert drag_se < 0.08, out
-    assert abs(torque - TORQUE_RECORD) < 3 * np.hypot(torque_se, TORQUE_RECORD_SE), out
-    assert torque_se < 0.05, out
+    assert abs(drag - DRAG_RECORD) < RECORD_SIGMAS * np.hypot(drag_se, DRAG_RECORD_SE), out
+    assert drag_se < DRAG_SE_MAX, out
+    assert abs(torque - TORQUE_RECORD) < RECORD_SIGMAS * np.hypot(torque_se, TORQUE_RECORD_SE), out
+    assert torque_se < TORQUE_SE_MAX, out
     # the solvent viscosity: RPF and Lees-Edwards agree, and RPF is the eta_s the set states
     # within 3 of its realization spread: 8 realizations of this run (100 time units, L = 8,
-    # dt 0.005) gave 3.623 +- 0.021, SD 0.058 against quoted errors of 0.027-0.070; at 20
-    # time units the SD was 0.131 and the quoted errors half of it (doc/calibration.md)
+    # dt 0.005) spread by 0.058 (doc/calibration.md, "Realization spread after the own
+    # neighbor list")
     RPF_REALIZATION_SD = 0.058
     (rpf, rpf_se), (le, le_se) = rows["eta_s_rpf"], rows["eta_s_le"]
-    assert abs(rpf - le) < 3 * np.hypot(rpf_se, le_se), out
-    assert abs(rpf - ETA_S) < 3 * RPF_REALIZATION_SD, out
-    assert rpf_se < 0.03 * ETA_S, out
-    assert (tmp_path / "calibration.png").stat().st_size > 10000
+    assert abs(rpf - le) < RPF_SIGMAS * np.hypot(rpf_se, le_se), out
+    assert abs(rpf - ETA_S) < RPF_SIGMAS * RPF_REALIZATION_SD, out
+    assert rpf_se < RPF_SE_MAX_REL * ETA_S, out
 
 
 def test_fig04_viscosity_quick(build, tmp_path):
@@ -86,8 +105,11 @@ def test_fig04_viscosity_quick(build, tmp_path):
     lies near Bicerano at phi = 0.3; the standard-DPD suspension is more viscous than its
     solvent."""
     out = run_example("fig04-viscosity", tmp_path, nprocs="1")
-    assert (tmp_path / "fig04.png").stat().st_size > 10000
-    data = read_csv(tmp_path / "fig04.csv")
+    # in.fig04 quick: rot phi 0, 0.1, 0.3 and std phi 0, 0.3 (the profile and order columns
+    # are the full mode's)
+    data = check_figure(tmp_path, "fig04", ["series", "phi", "Pe", "eta", "eta_se", "eta_r",
+                                            "eta_r_se", "bicerano", "main"], 5,
+                        series=("series", 2))
     rows = {}
     for k, series in enumerate(data["series"]):
         if data["main"][k] == 1:
@@ -97,11 +119,10 @@ def test_fig04_viscosity_quick(build, tmp_path):
     # the runs resolve what the loose checks below test: a large error would widen the
     # Bicerano window and the rise; the standard series' check tightens with its own error
     for r in (rot1, rot3):
-        assert r["eta_r_se"] < 0.3, out
+        assert r["eta_r_se"] < ETA_R_SE_MAX, out
     # rises with phi
-    assert rot3["eta_r"] - rot1["eta_r"] > 3 * np.hypot(rot1["eta_r_se"], rot3["eta_r_se"]), out
-    # Bicerano within 25 % beyond 3 standard errors (L = 8, 100 time units; the L = 10 runs
-    # of doc/calibration.md are within a few per cent)
+    rise_se = np.hypot(rot1["eta_r_se"], rot3["eta_r_se"])
+    assert rot3["eta_r"] - rot1["eta_r"] > ETA_R_SIGMAS * rise_se, out
     ref = rot3["bicerano"]
-    assert abs(rot3["eta_r"] - ref) < 0.25 * ref + 3 * rot3["eta_r_se"], out
-    assert std3["eta_r"] - 1 > 3 * std3["eta_r_se"], out
+    assert abs(rot3["eta_r"] - ref) < BICERANO_REL_TOL * ref + ETA_R_SIGMAS * rot3["eta_r_se"], out
+    assert std3["eta_r"] - 1 > ETA_R_SIGMAS * std3["eta_r_se"], out

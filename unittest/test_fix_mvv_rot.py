@@ -23,7 +23,7 @@ thermo 50
 
 def test_lambda_half_is_nve_sphere_bit_for_bit(build, tmp_path, mixture_data):
     states = {}
-    for name in ("nve/sphere", "mvv/rot", "mvv/rot lambda 0.5 inertia 0.4"):
+    for name in ("nve/sphere", "mvv/rot", f"mvv/rot lambda 0.5 inertia {INERTIA_FACTOR}"):
         d = tmp_path / name.replace("/", "_").replace(" ", "_")
         run_deck(from_data(build.plugin, mixture_data, name) + dump_positions("final.dump", 200)
                  + "run 200\n", d)
@@ -52,6 +52,20 @@ RATE = 0.5
 # lambda = 0.65 cools the stiff spin relaxation of this solvent at larger dt
 # (rotational kT 0.95 at dt = 0.005, 0.98 at 0.002 in equilibrium): 0.001 holds 2%
 DT = 0.001
+KT_TOL = 0.02
+# the mean spin at -rate/2 within 4 SE, its error below 2 % of rate/2 (20000 steps); the
+# Lees-Edwards profile's slope and largest deviation from its line within 2 % of the
+# imposed (a kink at the periodic boundary would exceed it)
+SPIN_SIGMAS, SPIN_SE_MAX_REL = 4, 0.02
+PROFILE_TOL = 0.02
+# a restart under shear against one run: fix deform's tilt, recomputed from the new run's
+# start, can differ in the last bit; 100 steps carry that to below 1e-12 in positions and
+# 1e-11 of the velocities' and spins' thermal scale
+RESTART_X_TOL, RESTART_V_REL_TOL = 1e-12, 1e-11
+# the sheared suspension's spins: 4 SE, and each error below 7 % of rate/2, 1.9 x the mean
+# quoted error of eight realizations, 0.0185 (the 99.9 % point of a 10-block error;
+# doc/calibration.md, "Measurements behind the test tolerances")
+SUSPENSION_SPIN_SIGMAS, SUSPENSION_SPIN_SE_MAX_REL = 4, 0.07
 
 
 def sheared_solvent(plugin, integrator, nprod):
@@ -82,24 +96,24 @@ def test_lees_edwards_linear_profile_and_temperatures(build, tmp_path):
     spin = block_average(th["c_wz"][1:], 10)
     print(f"\nMEASURED Lees-Edwards lambda=0.65 dt={DT}: kT trans {t_trans}, spin {t_rot};"
           f" mean spin {spin} (-rate/2 = {-RATE / 2})")
-    assert abs(t_trans.mean - 1.0) < 0.02, str(t_trans)
+    assert abs(t_trans.mean - 1.0) < KT_TOL, str(t_trans)
     # kT about the mean spin
-    assert abs(t_rot.mean - 1.0) < 0.02, str(t_rot)
+    assert abs(t_rot.mean - 1.0) < KT_TOL, str(t_rot)
     # the mean spin itself is half the vorticity, -rate/2: measured directly (the kT about
     # -rate/2 above cannot see an error in it, I (rate/2)^2 being ~2e-3 kT)
-    assert abs(spin.mean + RATE / 2) < 4 * spin.sem, str(spin)
-    assert spin.sem < 0.02 * RATE / 2, str(spin)
+    assert abs(spin.mean + RATE / 2) < SPIN_SIGMAS * spin.sem, str(spin)
+    assert spin.sem < SPIN_SE_MAX_REL * RATE / 2, str(spin)
 
     _, names, data = read_ave_chunk(tmp_path / "profile.txt")   # a profile per 1000 steps
     y = data[0, :, names.index("Coord1")] * SHEAR_L
     vx = data[:, :, names.index("vx")].mean(axis=0)
     slope, icept = np.polyfit(y, vx, 1)
-    assert abs(slope - RATE) < 0.02 * RATE, slope
+    assert abs(slope - RATE) < PROFILE_TOL * RATE, slope
     # linear everywhere, including the layers at the periodic boundary (no kink)
     dev = np.abs(vx - (slope * y + icept)).max()
     print(f"MEASURED profile slope {slope:.4f} (rate {RATE}), max deviation {dev:.4f}"
           f" = {dev / (RATE * SHEAR_L):.2%} of rate*L; edge bins {vx[0]:.3f} {vx[-1]:.3f}")
-    assert dev < 0.02 * RATE * SHEAR_L, (dev, vx[:2], vx[-2:])
+    assert dev < PROFILE_TOL * RATE * SHEAR_L, (dev, vx[:2], vx[-2:])
 
 
 @pytest.mark.parametrize("shear", [True, False], ids=["shear", "noshear"])
@@ -145,22 +159,18 @@ thermo 50
         print(f"\nMEASURED restart under shear ({variant}): dx {np.abs(got[:, 1:4] - ref[:, 1:4]).max():.1e}"
               f" dv {np.abs(got[:, 4:7] - ref[:, 4:7]).max():.1e}"
               f" dw {np.abs(got[:, 7:10] - ref[:, 7:10]).max():.1e}")
-        assert np.abs(got[:, 1:4] - ref[:, 1:4]).max() < 1e-12, variant
+        assert np.abs(got[:, 1:4] - ref[:, 1:4]).max() < RESTART_X_TOL, variant
         for cols in (slice(4, 7), slice(7, 10)):
             scale = np.sqrt((ref[:, cols] ** 2).mean())
-            assert np.abs(got[:, cols] - ref[:, cols]).max() < 1e-11 * scale, variant
+            assert np.abs(got[:, cols] - ref[:, cols]).max() < RESTART_V_REL_TOL * scale, variant
 
 
 def test_sheared_suspension_spins_at_half_the_vorticity(build, tmp_path):
     # the calibrated set's suspension (8 colloids, L = 6) under Lees-Edwards shear: the mean
     # spin of the solvent and of the colloids is -rate/2, each within 4 of its block
-    # standard errors. Measured (20 time units): solvent -0.517 +- 0.012, colloids
-    # -0.518 +- 0.019 at dt 0.005; -0.504 +- 0.020 and -0.480 +- 0.018 at dt 0.0025. Eight
-    # realizations (builder and pair seeds, 2026-12-18): solvent -0.498 (SD 0.020, quoted
-    # errors 0.013-0.023), colloids -0.513 (SD 0.013, quoted 0.012-0.025, mean 0.0185). The
-    # error bound, 0.035 = 7 % of rate/2, is 1.9 times the mean quoted error (the 99.9 %
-    # point of an error from 10 blocks): the test sees a spin error of about 28 % of rate/2;
-    # spins that ignored the flow (0) or took the full vorticity (-rate) fail by 14 SE.
+    # standard errors (the measured spins: doc/calibration.md, "Measurements behind the test
+    # tolerances"). With the error bound the test sees a spin error of about 28 % of
+    # rate/2; spins that ignored the flow (0) or took the full vorticity (-rate) fail by 14 SE.
     # fix shardlow/rot takes the stiff colloid frictions at dt = 0.005; rate 1 heats the
     # suspension by 5 %, which leaves the mean spin alone (it is odd in the rate).
     rate, dt, L = 1.0, 0.005, 6.0
@@ -182,8 +192,8 @@ run 4000
     print(f"\nMEASURED sheared suspension (rate {rate}, dt {dt}): mean spin solvent "
           f"{spins['sol']}, colloids {spins['col']} (-rate/2 = {-rate / 2})")
     for group, s in spins.items():
-        assert abs(s.mean + rate / 2) < 4 * s.sem, (group, str(s))
-        assert s.sem < 0.07 * rate / 2, (group, str(s))
+        assert abs(s.mean + rate / 2) < SUSPENSION_SPIN_SIGMAS * s.sem, (group, str(s))
+        assert s.sem < SUSPENSION_SPIN_SE_MAX_REL * rate / 2, (group, str(s))
 
 
 def test_no_shear_friction_leaves_spins_alone(build, tmp_path):

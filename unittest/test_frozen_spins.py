@@ -15,6 +15,9 @@ from conftest import REPO, mixture_deck
 
 COLUMNS = "id type vx vy vz omegax omegay omegaz tqx tqy tqz"
 TYPE, V, W, TQ = 1, slice(2, 5), slice(5, 8), slice(8, 11)
+# 2 ranks against 1 with frozen spins: the round-off of the conservative force sums grown
+# over 100 steps (6e-10), against 16 for a run whose spins turned
+RANKS_TOL = 1e-8
 
 INTEGRATORS = {
     # the provisional mixture with its explicit frictions at a step mvv/rot holds
@@ -88,7 +91,7 @@ def test_frozen_spins_keep_their_values(build, tmp_path, mixture_data, integrato
         assert np.array_equal(ranks[col, W], w0)
         diff = np.abs(ranks - final).max()
         print(f"MEASURED shardlow nospin, 2 ranks against 1: max difference {diff:.1e}")
-        assert diff < 1e-8, diff
+        assert diff < RANKS_TOL, diff
 
 
 # --- a colloid that does not turn, held in Lees-Edwards shear --------------------------
@@ -100,6 +103,13 @@ HEAVY = 1e7
 # production step", driven torque
 TORQUE_RATIO, TORQUE_RATIO_SE = 0.943, 0.021
 SAMPLE = 0.1
+# the frozen and the heavy colloid make the same run: their solvents within 1e-5 of the
+# velocities' thermal scale (1) and 1e-4 of the spins' (sqrt(kT / I) = 5.9) after 40 steps,
+# where chaos has grown the heavy spin's 1e-7 to about 1e-6; the heavy spin below 1e-3 of
+# rate/2; the torque within 3 combined SE of the calibrated ratio
+SAME_RUN_V_TOL, SAME_RUN_W_TOL = 1e-5, 1e-4
+HEAVY_SPIN_MAX_REL = 1e-3
+TORQUE_SIGMAS = 3
 
 
 def one_colloid_in_shear(tmp_path):
@@ -134,11 +144,11 @@ timestep {value("dt_production")}
 {body}"""
 
 
-# The run's own (10-block) error of the torque ratio must leave the comparison its power: it
-# read 0.110 on LAMMPS 4 Feb 2025 and 0.125 on 4 Jul 2026 (the same deck; last-bit masses
-# make them two realizations), and a 10-block error scatters by 1/sqrt(2 x 9) = 24 % between
-# realizations: 0.11 x (1 + 2 x 0.24) = 0.16. The torque is then tested to 3 x 0.16 of
-# the calibrated ratio at worst.
+# The run's own (10-block) error of the torque ratio must leave the comparison its power: a
+# typical 0.11 (the two releases' realizations: doc/releases.md, "Which tests ran on which
+# release"), and a 10-block error scatters by 1/sqrt(2 x 9) = 24 % between realizations:
+# 0.11 x (1 + 2 x 0.24) = 0.16. The torque is then tested to 3 x 0.16 of the calibrated
+# ratio at worst.
 MAX_TORQUE_RATIO_SE = 0.16
 
 
@@ -173,7 +183,7 @@ def test_non_rotating_colloid_in_shear_receives_the_stokes_torque(build, tmp_pat
     print(f"\nMEASURED frozen vs heavy colloid after 40 steps: solvent dv {diff['v']:.1e}, "
           f"dw {diff['w']:.1e}")
     # thermal scales: 1 for velocities, sqrt(kT / I) = 5.9 for solvent spins
-    assert diff["v"] < 1e-5 and diff["w"] < 1e-4, diff
+    assert diff["v"] < SAME_RUN_V_TOL and diff["w"] < SAME_RUN_W_TOL, diff
     assert np.all(final["frozen"][~sol][:, W] == 0.0)
 
     equil, time = 5.0, 60.0
@@ -202,6 +212,6 @@ run {round(time / dt)}
           f"{-TORQUE_RATIO * stokes * SHEAR_RATE / 2:.2f}), zeta_r / (8 pi eta_s R^3) = "
           f"{ratio:.3f} +- {se:.3f} against {TORQUE_RATIO} +- {TORQUE_RATIO_SE}; "
           f"final spin {spin[-1]:.2e} (rate/2 = {SHEAR_RATE / 2})")
-    assert abs(spin).max() < 1e-3 * SHEAR_RATE / 2     # the colloid did not turn
+    assert abs(spin).max() < HEAVY_SPIN_MAX_REL * SHEAR_RATE / 2     # the colloid did not turn
     assert se < MAX_TORQUE_RATIO_SE, (ratio, se)
-    assert abs(ratio - TORQUE_RATIO) < 3 * np.hypot(se, TORQUE_RATIO_SE), (ratio, se)
+    assert abs(ratio - TORQUE_RATIO) < TORQUE_SIGMAS * np.hypot(se, TORQUE_RATIO_SE), (ratio, se)

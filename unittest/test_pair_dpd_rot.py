@@ -11,6 +11,23 @@ from dpdrot.params import PROVISIONAL_SET, coefficients, solvent_pair
 from conftest import check_angular_momentum
 
 SOLVENT = solvent_pair(seed=34387)
+# round-off: the total momentum over 1000 steps (of sqrt(N m kT) ~ 25); variants that sum
+# the same pairs in another order (ranks, threads, newton) after 100 steps, in the
+# thermodynamic output and the positions; the own neighbor list against LAMMPS's at run 0
+# (relative); a restart or a data file read back, which repeats the same sums
+MOMENTUM_TOL = 1e-10
+REORDERED_TOL, REORDERED_POSITION_TOL = 1e-9, 1e-10
+OWN_LIST_TOL = 1e-11
+REPEATED_TOL = 1e-12
+# equilibrium kT within 1 % beyond 3 SE; the errors that give the check its power: below
+# 0.004 (solvent, 40 000 steps) and 0.006 (the mixture's subgroups, 250 000 steps)
+KT_TOL, KT_SIGMAS = 0.01, 3
+SOLVENT_KT_SE_MAX, MIXTURE_KT_SE_MAX = 0.004, 0.006
+# pair_write's table against the law to round-off, and its energy's numerical derivative
+# on a grid of 200 points to 0.1 % (central differences of a curved table)
+TABLE_REL_TOL, TABLE_ABS_TOL = 1e-10, 1e-12
+GRADIENT_TOL = 1e-3
+
 
 def test_linear_momentum_conserved(build, tmp_path):
     deck = mixture() + """
@@ -30,7 +47,7 @@ run 1000
     # the momentum scale of the system: sqrt(N m kT) ~ 25
     drift = np.abs(p - p[0]).max()
     print(f"\nMEASURED linear momentum drift over 1000 steps: {drift:.2e}")
-    assert drift < 1e-10, drift
+    assert drift < MOMENTUM_TOL, drift
 
 
 def test_angular_momentum_conserved_in_open_cluster(build, tmp_path):
@@ -58,8 +75,8 @@ run 40000
     print("\nMEASURED pure solvent dt=0.002:", {k: str(v) for k, v in T.items()})
     for key in ("c_tt", "c_tr"):
         stat = T[key]
-        assert abs(stat.mean - 1.0) < 0.01 + 3 * stat.sem, (key, str(stat))
-        assert stat.sem < 0.004, (key, str(stat))
+        assert abs(stat.mean - 1.0) < KT_TOL + KT_SIGMAS * stat.sem, (key, str(stat))
+        assert stat.sem < SOLVENT_KT_SE_MAX, (key, str(stat))
 
 
 def test_equilibrium_temperature_colloid_mixture(build, tmp_path):
@@ -78,8 +95,8 @@ run 250000
     report = {k: str(v) for k, v in T.items()}
     print("\nMEASURED colloid mixture dt=1e-4:", report)
     for key, stat in T.items():
-        assert abs(stat.mean - 1.0) < 0.01 + 3 * stat.sem, report
-        assert stat.sem < 0.006, report
+        assert abs(stat.mean - 1.0) < KT_TOL + KT_SIGMAS * stat.sem, report
+        assert stat.sem < MIXTURE_KT_SE_MAX, report
 
 
 def test_no_shear_friction_means_no_spin(build, tmp_path):
@@ -146,12 +163,12 @@ def test_trajectory_independent_of_decomposition(build, tmp_path, mixture_data, 
                               tmp_path / variant, nprocs=nprocs, args=args, with_thermo=True)
     # the same thermodynamic output
     for key in ("Temp", "PotEng", "Press", "Pxy"):
-        assert np.allclose(got_th[key], ref_th[key], rtol=1e-9, atol=1e-9), key
+        assert np.allclose(got_th[key], ref_th[key], rtol=REORDERED_TOL, atol=REORDERED_TOL), key
     assert got.shape == ref.shape
     assert np.array_equal(got[:, 0], ref[:, 0])
     dx = np.abs(got[:, 1:4] - ref[:, 1:4]).max()
     print(f"\nMEASURED {variant}: max position difference after 100 steps {dx:.2e}")
-    assert dx < 1e-10, dx
+    assert dx < REORDERED_POSITION_TOL, dx
     # and the particles did move (the comparison is not vacuous)
     assert np.abs(ref[:, 4:7]).max() > 0.1
 
@@ -176,7 +193,7 @@ timestep 0.0002
     assert np.array_equal(got[:, 0], ref[:, 0])
     diff = np.abs(got[:, 1:] - ref[:, 1:]).max()
     print(f"\nMEASURED restart continuation (nve/sphere): max difference {diff:.2e}")
-    assert diff < 1e-12
+    assert diff < REPEATED_TOL
 
 
 def test_write_data_round_trip(build, tmp_path):
@@ -200,7 +217,7 @@ thermo_modify format float %.15g
 run 0
 """
     second = parse_thermo(run_deck(again, tmp_path / "again").stdout)[-1]
-    assert first["PotEng"][0] == pytest.approx(second["PotEng"][0], rel=1e-12)
+    assert first["PotEng"][0] == pytest.approx(second["PotEng"][0], rel=REPEATED_TOL)
     assert first["PotEng"][0] > 0.0
 
 
@@ -211,8 +228,8 @@ def test_pair_write_gives_conservative_force(build, tmp_path):
     run_deck(deck, tmp_path)
     r, e, f = read_pair_table(tmp_path / "table.txt", "CS")
     expect = a / (1 - np.exp(-b)) * (np.exp(-b * r / rc) - np.exp(-b))
-    assert np.allclose(f, expect, rtol=1e-10, atol=1e-12)
-    assert np.allclose(-np.gradient(e, r)[2:-2], f[2:-2], rtol=1e-3, atol=1e-3 * a)
+    assert np.allclose(f, expect, rtol=TABLE_REL_TOL, atol=TABLE_ABS_TOL)
+    assert np.allclose(-np.gradient(e, r)[2:-2], f[2:-2], rtol=GRADIENT_TOL, atol=GRADIENT_TOL * a)
 
 
 @pytest.mark.parametrize("param", ["a", "gammaS"])
@@ -280,9 +297,9 @@ def test_own_neighbor_list_matches_lammps_list(build, tmp_path, mixture_data, sc
     diff = np.abs(own[:, 1:] - ref[:, 1:]).max()
     print(f"\nMEASURED {scene}: largest force/torque difference {diff:.2e} of {scale:.2e}")
     # summation order only: round-off of the largest forces
-    assert diff < 1e-11 * scale, diff
+    assert diff < OWN_LIST_TOL * scale, diff
     for key in ("PotEng", "Press", "Pxy", "Pxz", "Pyz"):
-        assert np.allclose(own_th[key], ref_th[key], rtol=1e-11, atol=1e-11), key
+        assert np.allclose(own_th[key], ref_th[key], rtol=OWN_LIST_TOL, atol=OWN_LIST_TOL), key
 
 
 def test_neigh_choice_across_runs(build, tmp_path, mixture_data):

@@ -11,30 +11,53 @@ from dpdrot.params import ETA_S, KT, R_COLLOID
 from dpdrot.rheology import bicerano, cross_fit, normal_stress_differences, stress_mean
 from dpdrot.study import deck_cases, viscosity_run_length
 
-from conftest import REPO, run_example
+from conftest import REPO, check_figure, run_example
 
 DECK = REPO / "examples/fig12-rheology/in.fig12"
+# the quick run (doc/rheology.md, "Measurements behind the test tolerances"): thinning
+# from Pe 2 to 50 measured 9.1 SE, N2 at Pe 50 9.6 SE below 0, both asserted at 3 SE; the
+# solvent's N1, N2 at 0 within 3 SE, two-sided
+QUICK_SIGMAS = 3
+# statistical recoveries on synthetic series: the mean over draws within 3 of its SE; an
+# estimator's mean error against the spread of its estimates within a range about 1 that
+# the spread's own scatter over the draws sets (200 draws: 0.8-1.3; 300: 0.85-1.15, also
+# below the plain block error that misses the correlation; 100 Cross fits: 0.7-1.4;
+# 40 Green-Kubo series: 0.65-1.35)
+RECOVERY_SIGMAS = 3
+NSD_ERROR_RATIO = (0.8, 1.3)
+STRESS_MEAN_ERROR_RATIO = (0.85, 1.15)
+CROSS_ERROR_RATIO = (0.7, 1.4)
+GREEN_KUBO_ERROR_RATIO = (0.65, 1.35)
+# the profile method on an exact master curve: eta_r and its shift onto phi_ref within 2 %
+# (the spline's differences of a curved profile); the Green-Kubo running integral at its
+# window's end within 20 % of the plateau mean
+PROFILE_METHOD_REL_TOL = 0.02
+RUNNING_INTEGRAL_REL_TOL = 0.2
 
 
 def test_fig12_quick_shear_thinning_and_n2(build, tmp_path):
     """L = 8: the solvent at Pe 5 (60 time units), phi = 0.5 at Pe 2 (120) and Pe 50 (30).
-    Measured: eta_r 14.1 +- 0.9 at Pe 2 and 5.6 +- 0.3 at Pe 50 (9.1 SE apart);
-    N2/(eta_s gdot) = -0.96 +- 0.10 at Pe 50; the solvent's N1 = -0.06 +- 0.15 and
-    N2 = +0.06 +- 0.13. The checks: thinning and N2 < 0 beyond 3 SE, and a Newtonian
-    solvent (zero normal stress differences within 3 SE, two-sided)."""
+    The checks: thinning and N2 < 0 beyond 3 SE, and a Newtonian solvent (zero normal
+    stress differences within 3 SE, two-sided)."""
     out = run_example("fig12-rheology", tmp_path, nprocs="1")
-    for name in ("fig12", "fig13", "fig14"):
-        assert (tmp_path / f"{name}.png").stat().st_size > 10000, name
-    data = read_csv(tmp_path / "fig12.csv")
+    # in.fig12 quick: three cases, Figs 13 and 14 of the two suspension cases (Psi1 and Psi2
+    # each in Fig. 13); the order columns are the colloid cases'
+    data = check_figure(tmp_path, "fig12", ["phi", "Pe", "shear_rate", "eta_r", "eta_r_se",
+                                            "N1_r", "N1_r_se", "N2_r", "N2_r_se", "T_sol",
+                                            "x_strings", "q6_ratio"], 3, series=("phi", 2))
+    check_figure(tmp_path, "fig13", ["phi", "coefficient", "Pe", "psi_brownian",
+                                     "psi_brownian_se"], 2 * 2, series=("coefficient", 2))
+    check_figure(tmp_path, "fig14", ["phi", "Pe", "N1_r", "N1_r_se", "N2_r", "N2_r_se"], 2)
     rows = [{k: float(v[i]) for k, v in data.items()} for i in range(len(data["phi"]))]
     solvent = [r for r in rows if r["phi"] == 0][0]
     for k in ("N1_r", "N2_r"):
-        assert abs(solvent[k]) < 3 * solvent[k + "_se"], (k, out)
+        assert abs(solvent[k]) < QUICK_SIGMAS * solvent[k + "_se"], (k, out)
     dense = sorted((r for r in rows if r["phi"] > 0.4), key=lambda r: r["Pe"])
     low, high = dense[0], dense[-1]
     assert low["Pe"] < 5 and high["Pe"] > 20, out
-    assert low["eta_r"] - high["eta_r"] > 3 * math.hypot(low["eta_r_se"], high["eta_r_se"]), out
-    assert high["N2_r"] < -3 * high["N2_r_se"], out
+    thinning_se = math.hypot(low["eta_r_se"], high["eta_r_se"])
+    assert low["eta_r"] - high["eta_r"] > QUICK_SIGMAS * thinning_se, out
+    assert high["N2_r"] < -QUICK_SIGMAS * high["N2_r_se"], out
 
 
 def ar1(n, rho, rng):
@@ -58,11 +81,11 @@ def test_normal_stress_differences_sign_and_error():
         n1.append((a.mean, a.sem))
         n2.append((b.mean, b.sem))
     n1, n2 = np.array(n1), np.array(n2)
-    assert abs(n1[:, 0].mean() - 2) < 3 * n1[:, 0].std() / math.sqrt(200)
-    assert abs(n2[:, 0].mean() + 1) < 3 * n2[:, 0].std() / math.sqrt(200)
+    assert abs(n1[:, 0].mean() - 2) < RECOVERY_SIGMAS * n1[:, 0].std() / math.sqrt(200)
+    assert abs(n2[:, 0].mean() + 1) < RECOVERY_SIGMAS * n2[:, 0].std() / math.sqrt(200)
     # the standard error is honest for a correlated series: within 20 % of the spread
     for n in (n1, n2):
-        assert 0.8 < n[:, 1].mean() / n[:, 0].std() < 1.3
+        assert NSD_ERROR_RATIO[0] < n[:, 1].mean() / n[:, 0].std() < NSD_ERROR_RATIO[1]
 
 
 def test_stress_mean_sees_correlation_longer_than_a_block():
@@ -79,7 +102,8 @@ def test_stress_mean_sees_correlation_longer_than_a_block():
         errors.append(s.sem)
         blocks.append(block_average(x, 20).sem)
     ratio = np.mean(errors) / np.std(means)
-    assert 0.85 < ratio < 1.15 and np.mean(errors) > np.mean(blocks)
+    assert STRESS_MEAN_ERROR_RATIO[0] < ratio < STRESS_MEAN_ERROR_RATIO[1]
+    assert np.mean(errors) > np.mean(blocks)
 
 
 def test_cross_fit_recovers_zero_shear_viscosity():
@@ -94,8 +118,8 @@ def test_cross_fit_recovers_zero_shear_viscosity():
         fit = cross_fit(pe, exact + se * rng.normal(size=pe.size), se)
         fits.append((fit[0][0], fit[1][0]))
     fits = np.array(fits)
-    assert abs(fits[:, 0].mean() - 17) < 3 * fits[:, 0].std() / 10
-    assert 0.7 < fits[:, 1].mean() / fits[:, 0].std() < 1.4
+    assert abs(fits[:, 0].mean() - 17) < RECOVERY_SIGMAS * fits[:, 0].std() / 10
+    assert CROSS_ERROR_RATIO[0] < fits[:, 1].mean() / fits[:, 0].std() < CROSS_ERROR_RATIO[1]
     assert cross_fit(pe[:3], exact[:3], exact[:3]) is None
 
 
@@ -171,9 +195,9 @@ def test_poiseuille_local_rheology_recovers_a_master_curve():
                                     eta_s, d0, R, margin=H / 8, phi_ref=0.3, draws=3)
     exact = np.array([law(p, pe) for p, pe in zip(out["phi"], out["Pe"])])
     assert len(exact) > 8
-    assert np.max(np.abs(out["eta_r"] / exact - 1)) < 0.02
+    assert np.max(np.abs(out["eta_r"] / exact - 1)) < PROFILE_METHOD_REL_TOL
     ref = np.array([law(0.3, pe) for pe in out["Pe_shifted"]])
-    assert np.max(np.abs(out["eta_r_shifted"] / ref - 1)) < 0.02
+    assert np.max(np.abs(out["eta_r_shifted"] / ref - 1)) < PROFILE_METHOD_REL_TOL
     # the shift is not a no-op here: phi spans 0.22-0.32, a_phi 0.9-1.6
     assert np.ptp(out["a_phi"]) > 0.3
 
@@ -204,9 +228,10 @@ def test_green_kubo_viscosity_of_known_correlations():
         eta, lags, running = green_kubo_viscosity(p, volume, dt, window=2.0)
         values.append(eta.mean)
         errors.append(eta.sem)
-        assert np.isclose(running[-1], eta.mean, rtol=0.2)
-    assert abs(np.mean(values) - exact) < 3 * np.std(values) / math.sqrt(40)
-    assert 0.65 < np.mean(errors) / np.std(values) < 1.35, (np.mean(errors), np.std(values))
+        assert np.isclose(running[-1], eta.mean, rtol=RUNNING_INTEGRAL_REL_TOL)
+    assert abs(np.mean(values) - exact) < RECOVERY_SIGMAS * np.std(values) / math.sqrt(40)
+    ratio = np.mean(errors) / np.std(values)
+    assert GREEN_KUBO_ERROR_RATIO[0] < ratio < GREEN_KUBO_ERROR_RATIO[1], ratio
 
 
 # A suspension at rest in the Lees-Edwards cell (a prism at zero tilt, the production step):
@@ -214,9 +239,9 @@ def test_green_kubo_viscosity_of_known_correlations():
 # of REST_TIME time units after REST_EQUIL; the error of the mean is the larger of the
 # builds' spread and their own errors (over sqrt(n)): the frozen-in stress of a build
 # outlives a run (doc/rheology.md, "Stresses at rest"). REST_SIGMAS standard errors, two
-# sided, for each of the two. Measured (2026-12-22): N1 +0.002 +- 0.017, N2 +0.012 +- 0.016
-# (spreads 0.047, 0.035; own errors 0.039, 0.044): the test sees a bias of about 0.06,
-# the size of the prism-against-box difference issue 39 reported at phi 0.5.
+# sided, for each of the two: the test sees a bias of about 0.06, the size of the
+# prism-against-box difference issue 39 reported at phi 0.5 (the measured N1, N2:
+# doc/rheology.md, "Measurements behind the test tolerances").
 REST_BUILDS, REST_TIME, REST_EQUIL, REST_SIGMAS = 8, 120, 10, 3.5
 
 

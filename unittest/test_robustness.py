@@ -12,6 +12,11 @@ comm_modify vel yes
 region box block 0 6 0 6 0 6
 create_box 2 box
 """
+# the overlapping colloids start 0.3 apart (contact 1.96) and end beyond 1.0; the point
+# particles' kT after 500 steps within 20 % of 1 (a check of a sane state, not of
+# equipartition: 648 particles, one sample)
+OVERLAP_START_MAX, PUSHED_APART_MIN = 0.31, 1.0
+POINT_PARTICLE_KT_TOL = 0.2
 
 
 def finite_thermo(stdout):
@@ -53,7 +58,7 @@ thermo 100
 run 3000
 """
     th = finite_thermo(run_deck(deck, tmp_path).stdout)
-    assert th["v_dist"][0] < 0.31 and th["v_dist"][-1] > 1.0    # pushed well apart
+    assert th["v_dist"][0] < OVERLAP_START_MAX and th["v_dist"][-1] > PUSHED_APART_MIN
 
 
 def test_zero_radius_particles_without_spin_integration(build, tmp_path):
@@ -70,7 +75,7 @@ thermo 100
 run 500
 """
     th = finite_thermo(run_deck(deck, tmp_path).stdout)
-    assert abs(th["Temp"][-1] - 1.0) < 0.2
+    assert abs(th["Temp"][-1] - 1.0) < POINT_PARTICLE_KT_TOL
 
 
 def test_blow_up_stops_with_clear_error(build, tmp_path):

@@ -5,6 +5,14 @@ forces again, and the fix moves the spins with the integrator's inertia factor."
 import numpy as np
 
 from dpdrot import block_average, parse_thermo, run_deck
+from dpdrot.params import INERTIA_FACTOR
+
+# the conservative forces under the fix against those of a run without friction: the same
+# sum, to round-off
+FORCE_REL_TOL = 1e-12
+# the spins' kT under another inertia factor: resolved to 0.005 (3000 steps), within 4 SE
+OTHER_INERTIA = 0.5
+SPIN_KT_SE_MAX, SPIN_KT_SIGMAS = 0.005, 4
 
 
 def solvent(plugin, L=6, shear=4.5):
@@ -45,7 +53,7 @@ def test_conservative_only_while_fixed_full_after_unfix(build, tmp_path):
                                   for n in ("full", "fixed", "unfixed", "cons"))
     # under the fix: the conservative forces, no torque
     scale = np.abs(cons[:, 1:4]).max()
-    assert np.abs(fixed[:, 1:4] - cons[:, 1:4]).max() < 1e-12 * scale
+    assert np.abs(fixed[:, 1:4] - cons[:, 1:4]).max() < FORCE_REL_TOL * scale
     assert np.abs(fixed[:, 4:]).max() == 0.0
     # after unfix: the full forces again, bit for bit
     assert np.array_equal(unfixed, full)
@@ -56,9 +64,11 @@ def test_conservative_only_while_fixed_full_after_unfix(build, tmp_path):
 def test_spins_take_the_integrators_inertia_factor(build, tmp_path):
     # under shardlow/rot the pair style exerts no torque: only the fix moves the spins, so
     # their equipartition <k m R^2 w^2> = kT shows the factor k it uses. compute
-    # temp/sphere assumes k = 0.4 and reads 0.4 / k T.
-    deck = solvent(build.plugin) + """fix 0 all shardlow/rot
-fix 1 all mvv/rot inertia 0.5
+    # temp/sphere assumes the solid sphere's INERTIA_FACTOR and reads INERTIA_FACTOR / k T
+    # (kT = 1).
+    expected = INERTIA_FACTOR / OTHER_INERTIA
+    deck = solvent(build.plugin) + f"""fix 0 all shardlow/rot
+fix 1 all mvv/rot inertia {OTHER_INERTIA}
 compute rot all temp/sphere dof rotate
 thermo_style custom step temp c_rot
 timestep 0.01
@@ -68,6 +78,7 @@ run 3000
 """
     th = parse_thermo(run_deck(deck, tmp_path).stdout)[-1]
     rot = block_average(th["c_rot"][1:], 10)
-    print(f"\nMEASURED shardlow/rot under mvv/rot inertia 0.5: temp/sphere {rot} (expect 0.8)")
-    assert rot.sem < 0.005
-    assert abs(rot.mean - 0.8) < 4 * rot.sem, str(rot)
+    print(f"\nMEASURED shardlow/rot under mvv/rot inertia {OTHER_INERTIA}: temp/sphere {rot}"
+          f" (expect {expected:.3g})")
+    assert rot.sem < SPIN_KT_SE_MAX
+    assert abs(rot.mean - expected) < SPIN_KT_SIGMAS * rot.sem, str(rot)

@@ -35,6 +35,19 @@ def test_angular_momentum_conserved_in_open_cluster(build, tmp_path):
     check_angular_momentum(build, tmp_path, "shardlow/rot\nfix 2 all nve/sphere")
 
 
+# ranks, threads and newton settings against one rank, 20 steps: only the summation order of
+# the conservative pair forces differs (round-off grown over the steps); a pair swept twice,
+# missed or out of order would differ by ~1e-3. At rest the total momentum stays to that
+# round-off too
+DECOMPOSITION_TOL = 1e-10
+# equipartition: each kT within 1 % beyond 3 SE; each error below 1.8 times its typical
+# value over ten realizations (the 99.9 % point of a 10-block error; doc/benchmarks.md,
+# "Realization spread of the equipartition test"): solvent 0.0011 and 0.0014, colloids
+# 0.008 and 0.012 at dt 0.005 and 0.01
+KT_TOL, KT_SIGMAS = 0.01, 3
+SOLVENT_KT_SE_MAX = 0.003
+COLLOID_KT_SE_MAX = {0.005: 0.0145, 0.01: 0.022}
+
 SHEAR_FLOW = """change_box all triclinic
 fix d all deform 1 xy erate 0.5 remap v
 """
@@ -71,16 +84,14 @@ write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz modify s
         th = parse_thermo(proc.stdout)[-1]
         p = np.stack([th["v_px"], th["v_py"], th["v_pz"]], axis=1)
         if flow == "rest":
-            assert np.abs(p - p[0]).max() < 1e-10, (label, p)
+            assert np.abs(p - p[0]).max() < DECOMPOSITION_TOL, (label, p)
         runs[label] = np.loadtxt(out / "final.dump", skiprows=9)
     ref = runs.pop("1 rank")
     for label, data in runs.items():
         diff = np.abs(data - ref).max()
         print(f"\nMEASURED shardlow/rot {flow}: max difference vs 1 rank after 20 steps, {label}: {diff:.2g}")
-        # the same pair updates in the same order everywhere: only the summation order
-        # of the conservative pair forces differs (round-off, grown over 20 steps); a pair
-        # swept twice, missed or out of order would differ by ~1e-3
-        assert diff < 1e-10, (label, diff)
+        # the same pair updates in the same order everywhere
+        assert diff < DECOMPOSITION_TOL, (label, diff)
 
 
 @pytest.mark.parametrize("dt", [0.005, 0.01])
@@ -99,18 +110,15 @@ run {steps}
     T = {k: block_average(th[k][skip:], 10) for k in ("c_ts", "c_rs", "c_tc", "c_rc")}
     print(f"\nMEASURED shardlow/rot dt={dt}:", {k: str(v) for k, v in T.items()})
     for key, stat in T.items():
-        assert abs(stat.mean - 1.0) < 0.01 + 3 * stat.sem, (key, str(stat))
-    # the power of the check: each error below 1.8 times its typical value over ten
-    # realizations (the 99.9 % point of a 10-block error; doc/benchmarks.md, "Realization
-    # spread of the equipartition test"): solvent 0.0011 and 0.0014, colloids 0.008 and
-    # 0.012 at dt 0.005 and 0.01
-    assert T["c_ts"].sem < 0.003 and T["c_tc"].sem < {0.005: 0.0145, 0.01: 0.022}[dt]
+        assert abs(stat.mean - 1.0) < KT_TOL + KT_SIGMAS * stat.sem, (key, str(stat))
+    # the power of the check
+    assert T["c_ts"].sem < SOLVENT_KT_SE_MAX and T["c_tc"].sem < COLLOID_KT_SE_MAX[dt]
 
 
 # The Lees-Edwards cell's path at zero tilt is the orthogonal box's: the same suspension made
 # triclinic (change_box all triclinic) runs the same trajectory and tallies the same stress,
-# to round-off amplified by the dynamics' chaos (measured 2026-12-22 after 20 steps: 1e-13
-# in positions, 1e-13 relative in the pressure; the difference grows about 1.2 x per step).
+# to round-off amplified by the dynamics' chaos (1e-13 to 2e-13 after 20 steps, growing 1.2 x
+# per step: doc/rheology.md, "Stresses at rest").
 # A triclinic sweep in another order (cells or colours in lamda coordinates), a missed or
 # doubled pair in the tilted cell lists, or a stress tally of its own would differ by orders
 # of magnitude more. TRICLINIC_STEPS steps, TRICLINIC_TOL relative.

@@ -17,6 +17,31 @@ from dpdrot.structure import (Cell, bond_order, bond_order_random, contact_angle
                               shell_moment)
 
 FCC_Q6 = 0.5745      # Steinhardt, Nelson & Ronchetti, PRB 28 (1983) 784
+FCC_Q6_TOL = 1e-4    # the value's quoted digits
+# statistical checks on synthetic data with known answers: 3 SE for one comparison (0.3 %
+# false alarms), 4 SE where a test makes many at once (sectors and planes, a profile's
+# bins), 5 SE for the plotted profile's 24 bins with a correlated mode; chi-squared at its
+# 99.9 % point (31.3 for 11 degrees of freedom, 32.9 for 12)
+SIGMAS, MANY_SIGMAS, PROFILE_SIGMAS = 3, 4, 5
+CHI2_999 = {11: 31.3, 12: 32.9}
+# exact identities to round-off (image shifts are whole numbers; g = 1 has no moment)
+ROUNDOFF = 1e-12
+IMAGE_SHIFT_TOL = 1e-9
+# Q6 of random points: the spread over 60 configurations against bond_order_random's
+# within 25 % (the SD of 60 samples scatters by 9 %); its mean quoted to 3 digits, 0.981
+Q6_SPREAD_REL_TOL, Q6_RANDOM_MEAN_REL_TOL = 0.25, 1e-3
+# the injected compressional pairs' first-shell moment of g(x, y): measured -0.12, within
+# +-0.02 of 0 for the random points alone (4 seeds): below -0.06, half the signal and 3
+# times the random spread; g at 1 far away within 0.03 (8 frames)
+COMPRESSIONAL_MOMENT_MAX, FAR_G_TOL = -0.06, 0.03
+# strings: a jittered hexagonal lattice has psi6 near 1 (above 0.95); random colloids put
+# few in strings (below 0.3); 200 random centres give global psi6 of order 1 / sqrt(200)
+# and local 0.3-0.4 (hexatic_order): below 0.15 and 0.6
+LATTICE_PSI6_MIN, RANDOM_STRING_FRACTION_MAX = 0.95, 0.3
+RANDOM_PSI6_GLOBAL_MAX, RANDOM_PSI6_LOCAL_MAX = 0.15, 0.6
+# Hotelling's test: false alarms at 1e-3 in 200 linear draws, at most 3 (expected 0.2); a
+# banded profile rejected far beyond (p < 1e-6), its band / core ratio 10 above 5
+ALARM_P, MAX_ALARMS, BANDED_P_MAX, BANDED_RATIO_MIN = 1e-3, 3, 1e-6, 5
 
 
 def fcc(cells, a):
@@ -48,7 +73,7 @@ def test_pairs_match_brute_force_in_a_tilted_box_with_a_large_cutoff():
     assert found == sorted(brute)
     # the vectors are those of real images: x_i + d is a lattice translate of x_j
     s = np.linalg.solve(cell.h, (x[i] + d - x[j]).T)
-    assert np.allclose(s, np.round(s), atol=1e-9)
+    assert np.allclose(s, np.round(s), atol=IMAGE_SHIFT_TOL)
 
 
 def test_rdf_in_a_tilted_cell_matches_the_orthogonal_one():
@@ -69,11 +94,11 @@ def test_q6_of_fcc_in_orthogonal_and_tilted_boxes():
     a = 2.0
     x = fcc(4, a)
     q, bonds = bond_order(x, [4 * a] * 3, 0.85 * a)
-    assert q == pytest.approx(FCC_Q6, abs=1e-4) and bonds == 6 * len(x)
+    assert q == pytest.approx(FCC_Q6, abs=FCC_Q6_TOL) and bonds == 6 * len(x)
     # the same crystal is periodic in a box tilted by one lattice vector (a, 0, 0): the
     # bonds across the tilted faces are found and Q6 is unchanged
     q, bonds = bond_order(x, Cell((4 * a,) * 3, tilt=(a, 0.0, 0.0)), 0.85 * a)
-    assert q == pytest.approx(FCC_Q6, abs=1e-4) and bonds == 6 * len(x)
+    assert q == pytest.approx(FCC_Q6, abs=FCC_Q6_TOL) and bonds == 6 * len(x)
 
 
 def test_q6_of_random_points_is_the_independent_bond_value():
@@ -88,9 +113,10 @@ def test_q6_of_random_points_is_the_independent_bond_value():
         scaled.append(q / mean)
         spread.append(sd / mean)
     se = np.std(scaled, ddof=1) / np.sqrt(len(scaled))
-    assert abs(np.mean(scaled) - 1.0) < 3 * se, (np.mean(scaled), se)
-    assert np.std(scaled, ddof=1) == pytest.approx(np.mean(spread), rel=0.25)
-    assert bond_order_random(1000)[0] == pytest.approx(0.981 / np.sqrt(1000), rel=1e-3)
+    assert abs(np.mean(scaled) - 1.0) < SIGMAS * se, (np.mean(scaled), se)
+    assert np.std(scaled, ddof=1) == pytest.approx(np.mean(spread), rel=Q6_SPREAD_REL_TOL)
+    assert bond_order_random(1000)[0] == pytest.approx(0.981 / np.sqrt(1000),
+                                                       rel=Q6_RANDOM_MEAN_REL_TOL)
 
 
 def test_contact_pairs_of_random_points_are_isotropic():
@@ -99,11 +125,12 @@ def test_contact_pairs_of_random_points_are_isotropic():
     frames = [random_in(cell, 600, rng) for _ in range(10)]
     stats = contact_angles(frames, cell, plane=("xy", "xz", "yz"))
     assert stats.pairs > 3000
-    assert abs(stats.share - 1) < 3 * stats.share_se
-    assert abs(stats.sin2[0]) < 3 * stats.sin2[1] and abs(stats.cos4[0]) < 3 * stats.cos4[1]
+    assert abs(stats.share - 1) < SIGMAS * stats.share_se
+    assert (abs(stats.sin2[0]) < SIGMAS * stats.sin2[1]
+            and abs(stats.cos4[0]) < SIGMAS * stats.cos4[1])
     # a uniform histogram: chi-squared of 12 bins within its 99.9 % range (11 dof)
     expected = stats.pairs / len(stats.counts)
-    assert np.sum((stats.counts - expected) ** 2 / expected) < 31.3
+    assert np.sum((stats.counts - expected) ** 2 / expected) < CHI2_999[11]
     # an fcc lattice aligned with the box: in-plane contacts on its diagonals only
     lattice = contact_angles([fcc(4, 2.9)], [4 * 2.9] * 3)
     assert lattice.cos4[0] == pytest.approx(-1.0) and lattice.share == pytest.approx(1.5)
@@ -123,19 +150,18 @@ def test_compressional_axis_pairs_give_a_negative_sin2theta():
     cell = Cell((14.0, 14.0, 14.0), tilt=(5.0, 0.0, 0.0))
     frames = [sheared_with_compressional_pairs(rng, cell=cell) for _ in range(8)]
     flow = contact_angles(frames, cell, plane="xy")
-    assert flow.sin2[0] < -3 * flow.sin2[1]
-    assert flow.share < 1 - 3 * flow.share_se          # the extensional quadrant depleted
+    assert flow.sin2[0] < -SIGMAS * flow.sin2[1]
+    assert flow.share < 1 - SIGMAS * flow.share_se          # the extensional quadrant depleted
     for plane in ("xz", "yz"):                          # the pairs lie in the flow plane
         other = contact_angles(frames, cell, plane=plane)
-        assert abs(other.sin2[0]) < 3 * other.sin2[1], plane
-    # the same sign from the first shell of g(x, y): measured -0.12 with the injected
-    # pairs, within +-0.02 of 0 for the random points alone (4 seeds); a window wider than
-    # half the box (periodic images, through the tilt) keeps g at 1 far away
+        assert abs(other.sin2[0]) < SIGMAS * other.sin2[1], plane
+    # the same sign from the first shell of g(x, y); a window wider than half the box
+    # (periodic images, through the tilt) keeps g at 1 far away
     c, g = plane_pair_distribution(frames, cell, "xy", R, 3 * 2 * R, 36)
-    assert shell_moment(c, g, 1.8 * R, 2.3 * R) < -0.06
+    assert shell_moment(c, g, 1.8 * R, 2.3 * R) < COMPRESSIONAL_MOMENT_MAX
     far = np.hypot(*np.meshgrid(c, c, indexing="ij")) > 3 * R
-    assert g[far].mean() == pytest.approx(1.0, abs=0.03)
-    assert shell_moment(c, np.ones_like(g), 1.8 * R, 2.3 * R) == pytest.approx(0, abs=1e-12)
+    assert g[far].mean() == pytest.approx(1.0, abs=FAR_G_TOL)
+    assert shell_moment(c, np.ones_like(g), 1.8 * R, 2.3 * R) == pytest.approx(0, abs=ROUNDOFF)
 
 
 def test_sector_pair_density_is_one_for_random_points_and_sees_the_compressional_pairs():
@@ -153,7 +179,7 @@ def test_sector_pair_density_is_one_for_random_points_and_sees_the_compressional
             expected = (n * (n - 1) / cell.volume * (sector[1] - sector[0]) / 360
                         * 2 * np.pi * R**3 * (2.5**2 - 1.8**2))
             se = 1 / np.sqrt(expected * len(frames))
-            assert abs(g.mean() - 1) < 4 * se, (plane, sector, g.mean(), se)
+            assert abs(g.mean() - 1) < MANY_SIGMAS * se, (plane, sector, g.mean(), se)
     # 500 random points and 120 partners at 2.05 R along 135 degrees: the quadrant's
     # ideal count is (620 * 619 / V) / 4 * 2 pi R^3 (2.5^2 - 1.8^2), and g there exceeds 1
     # by the injected pairs over it
@@ -162,8 +188,8 @@ def test_sector_pair_density_is_one_for_random_points_and_sees_the_compressional
     comp = sector_pair_density(frames, cell, sector=(90.0, 180.0))
     ext = sector_pair_density(frames, cell, sector=(0.0, 90.0))
     se = 1 / np.sqrt(ideal * len(frames))
-    assert abs(comp.mean() - (1 + 120 / ideal)) < 4 * se, (comp.mean(), 1 + 120 / ideal)
-    assert abs(ext.mean() - 1) < 4 * se, ext.mean()
+    assert abs(comp.mean() - (1 + 120 / ideal)) < MANY_SIGMAS * se, (comp.mean(), 1 + 120 / ideal)
+    assert abs(ext.mean() - 1) < MANY_SIGMAS * se, ext.mean()
     with pytest.raises(ValueError):
         sector_pair_density(frames, cell, shell=(0.5, 2.0))
 
@@ -186,14 +212,14 @@ def test_hexagonal_strings_along_x(tilt):
     strings = find_strings(x, cell)
     assert strings.fraction == 1.0 and len(strings.sizes) == nstrings
     glob, local = hexatic_order(strings.centres, strings.plane_cell)
-    assert glob > 0.95 and local > 0.95
+    assert glob > LATTICE_PSI6_MIN and local > LATTICE_PSI6_MIN
     # the same colloids at random: few strings, and random centres far from hexagonal
     y = random_in(cell, len(x), rng)
     loose = find_strings(y, cell)
-    assert loose.fraction < 0.3
+    assert loose.fraction < RANDOM_STRING_FRACTION_MAX
     pts = random_in(Cell((1.0, 30.0, 30.0)), 200, rng)[:, 1:]
     glob, local = hexatic_order(pts, (np.diag([30.0, 30.0]), np.zeros(2)))
-    assert glob < 0.15 and local < 0.6
+    assert glob < RANDOM_PSI6_GLOBAL_MAX and local < RANDOM_PSI6_LOCAL_MAX
 
 
 def test_velocity_profiles_linear_and_banded():
@@ -204,8 +230,8 @@ def test_velocity_profiles_linear_and_banded():
     # linear (Lees-Edwards, u = rate * (y - L/2)): a constant local rate within errors
     prof = velocity_profile(y, rate * (y - L / 2) + noise, L, 12)
     _, r, r_se = shear_rate_profile(prof, window=3)
-    assert np.sum(((r - rate) / r_se) ** 2) < 32.9      # chi-squared, 12 points, 99.9 %
-    assert np.all(np.abs(prof.u - rate * (prof.y - L / 2)) < 4 * prof.se)
+    assert np.sum(((r - rate) / r_se) ** 2) < CHI2_999[12]      # 12 points
+    assert np.all(np.abs(prof.u - rate * (prof.y - L / 2)) < MANY_SIGMAS * prof.se)
     # banded: rate 3x in the bands y < 2 and y > 10 (continuous u), the core at 0.5x
     def banded(y):
         return np.where(y < 2, 3 * rate * (y - 2), 0) + np.where(y > 10, 3 * rate * (y - 10), 0) \
@@ -216,7 +242,7 @@ def test_velocity_profiles_linear_and_banded():
     for where, expected in ((band, 3 * rate), (core, 0.5 * rate)):
         w = 1 / r_se[where] ** 2
         mean, se = np.sum(w * r[where]) / w.sum(), 1 / np.sqrt(w.sum())
-        assert abs(mean - expected) < 3 * se, (mean, se, expected)
+        assert abs(mean - expected) < SIGMAS * se, (mean, se, expected)
     assert prof.counts.sum() == frames * n
 
 
@@ -239,19 +265,20 @@ def test_lees_edwards_banding_linear_and_banded():
     alarms = 0
     for _ in range(200):
         linear = lees_edwards_banding(y, measured(rate * (y - L / 2)), L, rate * L, edge=2.0)
-        alarms += linear.p_linear < 1e-3
-    assert alarms <= 3
-    assert abs(linear.rate[0] - rate) < 4 * linear.rate[1]
-    assert abs(linear.ratio[0] - 1) < 4 * linear.ratio[1], linear
+        alarms += linear.p_linear < ALARM_P
+    assert alarms <= MAX_ALARMS
+    assert abs(linear.rate[0] - rate) < MANY_SIGMAS * linear.rate[1]
+    assert abs(linear.ratio[0] - 1) < MANY_SIGMAS * linear.ratio[1], linear
     band, core = 2.5 * rate, 0.25 * rate
     u = np.where(y < 2, band * (y - 2), 0) + np.where(y > 10, band * (y - 10), 0) \
         + core * (np.clip(y, 2, 10) - 6)
     assert band * 4 + core * 8 == pytest.approx(rate * L)
     banded = lees_edwards_banding(y, measured(u), L, rate * L, edge=2.0)
-    assert banded.p_linear < 1e-6
-    assert abs(banded.band[0] - band) < 4 * banded.band[1]
-    assert abs(banded.core[0] - core) < 4 * banded.core[1]
-    assert abs(banded.ratio[0] - 10) < 4 * banded.ratio[1] and banded.ratio[0] > 5
+    assert banded.p_linear < BANDED_P_MAX
+    assert abs(banded.band[0] - band) < MANY_SIGMAS * banded.band[1]
+    assert abs(banded.core[0] - core) < MANY_SIGMAS * banded.core[1]
+    assert (abs(banded.ratio[0] - 10) < MANY_SIGMAS * banded.ratio[1]
+            and banded.ratio[0] > BANDED_RATIO_MIN)
     with pytest.raises(ValueError):
         lees_edwards_banding(y, measured(u), L, rate * L, edge=0.1)
     # four coarse bins (a colloid profile) resolve one mode: its test stays defined
@@ -260,7 +287,7 @@ def test_lees_edwards_banding_linear_and_banded():
     assert few.modes.shape == (2, 2) and 0 <= few.p_linear <= 1
     # the block profiles' mean and error for plotting
     prof = chunk_profile(y, measured(u), np.full((nblocks, nbins), 500.0))
-    assert np.all(np.abs(prof.u - u) < 5 * prof.se)
+    assert np.all(np.abs(prof.u - u) < PROFILE_SIGMAS * prof.se)
 
 
 def test_dump_cells_of_a_tilted_box(tmp_path):

@@ -37,10 +37,11 @@ def test_builder_reaches_phi_and_stays_stable(build, tmp_path, phi):
     for key in ("c_ts", "c_rs", "c_tc", "c_rc"):
         assert np.all(np.isfinite(th[key]))
     # solvent temperatures within 3 % over 1 time unit after the 0.4-unit start-up
-    assert abs(th["c_ts"][10:].mean() - 1) < 0.03 and abs(th["c_rs"][10:].mean() - 1) < 0.03
+    assert (abs(th["c_ts"][10:].mean() - 1) < START_KT_TOL
+            and abs(th["c_rs"][10:].mean() - 1) < START_KT_TOL)
     x = read_dump_frames(tmp_path / "col.dump", ["x", "y", "z"])
     r, g = rdf(x, read_dump_box(tmp_path / "col.dump"), 3.0, 60)
-    assert g[r < 1.7].max() == 0.0         # no colloid pair deep inside contact (1.96)
+    assert g[r < NO_PAIR_BELOW].max() == 0.0
 
 
 def test_builder_tilted_box_and_bad_input(build, tmp_path):
@@ -60,6 +61,16 @@ def test_builder_tilted_box_and_bad_input(build, tmp_path):
 # the box, the disordered value does not; 8 configurations). (mean, standard error)
 DISORDERED_Q6 = {0.4: (1.66, 0.07), 0.64: (2.78, 0.12)}
 FCC_Q6 = 0.575
+# the builder's start against the disordered reference: Q6 / random below it by 3 combined
+# SE (one-sided), every Q6 below a quarter of fcc's; the contact pairs isotropic within 3
+# SE over the configurations; no pair inside 1.7 (U = 28 kT; closest over 16 builds 1.74)
+DISORDER_SIGMAS = 3
+FCC_FRACTION_MAX = 1 / 4
+CLOSEST_PAIR_MIN = 1.7
+# the builder's first time unit after its 0.4-unit start-up: solvent kT within 3 %; no
+# colloid pair deep inside contact (1.96)
+START_KT_TOL = 0.03
+NO_PAIR_BELOW = 1.7
 
 
 @pytest.mark.parametrize("phi, seeds", [(0.4, 8), (0.64, 6)])
@@ -82,15 +93,15 @@ def test_builder_start_is_disordered(build, tmp_path, phi, seeds):
     # 1.50 +- 0.09 at phi = 0.4 over 16 builds)
     q, q_se = mean_sem(d.q6_ratio)
     ref, ref_se = DISORDERED_Q6[phi]
-    assert q < ref + 3 * np.hypot(q_se, ref_se), (q, q_se)
-    assert d.q6.max() < FCC_Q6 / 4, d.q6
+    assert q < ref + DISORDER_SIGMAS * np.hypot(q_se, ref_se), (q, q_se)
+    assert d.q6.max() < FCC_FRACTION_MAX * FCC_Q6, d.q6
     # isotropic contacts, errors over the configurations: the (x, y) 15-75 degree sector
     # holds its isotropic share, and no 4-fold (lattice) pattern in any plane
     share, share_se = d.flow_plane.over_frames("share")
-    assert abs(share - 1) < 3 * share_se, (share, share_se)
+    assert abs(share - 1) < DISORDER_SIGMAS * share_se, (share, share_se)
     cos4, cos4_se = d.all_planes.over_frames("cos4")
-    assert abs(cos4) < 3 * cos4_se, (cos4, cos4_se)
+    assert abs(cos4) < DISORDER_SIGMAS * cos4_se, (cos4, cos4_se)
     # no pair inside 1.7 (U = 28 kT); at phi = 0.64 the set's colloids (Barker-Henderson
     # diameter 2.03 R) are beyond random close packing, so contacts inside 2R are expected
     # (measured 1.5 per colloid, closest 1.74 over 16 builds; doc/structure.md)
-    assert d.min_distance > 1.7, d.min_distance
+    assert d.min_distance > CLOSEST_PAIR_MIN, d.min_distance

@@ -10,10 +10,10 @@ Each case is one run of in.fig06 (Lees-Edwards Couette flow from the disordered 
 the colloids dumped against the strain, the solvent and colloid velocity profiles in
 blocks of 50 time units) in its own folder, in segments of 200 time units that survive a
 kill (dpdrot.runner.run_case), so the study spans sessions. Start k is an independent
-build and noise (build_seed 5871 + 1000 (k - 1), seed 34387 + 1000 (k - 1); the deck
-ignores the variable start itself). Run length: a
-strain of STRAIN (10 at Pe 0.1, 20 above), at least MIN_TIME time units; the dump interval
-gives at most about FRAMES frames. The cheapest cases run first, so that a session finishes
+build and noise (dpdrot.study.start_seeds: build_seed 5871 + 1000 (k - 1), seed 34387 +
+1000 (k - 1); the deck ignores the variable start itself). Run length: a strain of STRAIN
+(10 at Pe 0.1, 20 above), at least MIN_TIME time units; the dump interval gives at most
+about FRAMES frames. The cheapest cases run first, so that a session finishes
 whole states."""
 
 import sys
@@ -23,7 +23,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "python"))
 
 from dpdrot.params import D0, R_COLLOID  # noqa: E402
-from dpdrot.study import run_cases, select_cases, study_dir  # noqa: E402
+from dpdrot.study import run_plan, start_seeds  # noqa: E402
 
 MIN_TIME, FRAMES = 100.0, 400
 # (series, phi, Pe, L, starts): Figs 6-8 at L = 20 (2 starts), the box-size column at
@@ -44,8 +44,7 @@ def case(series, phi, Pe, L, start):
     # a divisor of the 50-unit profile blocks and the 200-unit segments: no block is cut
     every = next(e for e in (1, 2, 5, 10, 25, 50) if e >= time / FRAMES)
     return dict(series=series, phi=phi, Pe=Pe, L=L, time=time, every=every,
-                build_seed=5871 + 1000 * (start - 1), seed=34387 + 1000 * (start - 1),
-                start=start)
+                start=start, **start_seeds(start))
 
 
 def tag(c):
@@ -60,11 +59,8 @@ def plan():
 
 
 def main(workers="2", out_dir=None, tags=None):
-    cases = select_cases(plan(), tags, tag, "the dense-state plan")
-    out = Path(out_dir or study_dir("fig06-study"))
-    for c in cases:
-        print(f"  {tag(c)}: {c['time']:g} time units, a frame every {c['every']}")
-    run_cases(HERE / "in.fig06", cases, out, tag, int(workers))
+    run_plan(HERE / "in.fig06", plan(), tag, "the dense-state plan", "fig06-study", workers,
+             out_dir, tags, lambda c: f"{c['time']:g} time units, a frame every {c['every']}")
 
 
 if __name__ == "__main__":

@@ -30,8 +30,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from dpdrot import (cautious_mean, centre_fit, fold_halves, mean_sem,  # noqa: E402
                     read_ave_chunk, rpf_viscosity, slab_stress, sphere_volume_fraction)
-from dpdrot.flow import (first_crossing, fold_contrasts_p, fold_symmetry_p,  # noqa: E402
-                         fold_weighted, relaxation_fit, rpf_stress_from_density)
+from dpdrot.flow import (channel_halves, first_crossing, fold_contrasts_p,  # noqa: E402
+                         fold_symmetry_p, fold_weighted, relaxation_fit,
+                         rpf_stress_from_density)
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.params import D0, ETA_S, R_COLLOID, SOLVENT_DENSITY, value  # noqa: E402
 from dpdrot.solvent import groot_warren_sound_speed  # noqa: E402
@@ -125,7 +126,7 @@ def measure(run, c):
         # count of each slab, per block (the flow reverses between halves: signed by the
         # half), over v_max; a rigid sphere in a parabola lags by Faxen's (R^2/6) u'' =
         # (4/3) (R/H)^2 v_max
-        half = np.where(y < c["H"], 1.0, -1.0)
+        half = channel_halves(y, height)[0]
         n_late = n_col[late]
         slip = np.sum(n_late * half * (u_col[late] - u_sol[late]), axis=1) / n_late.sum(axis=1)
         c["slip"] = [v / vmax for v in mean_sem(slip)]

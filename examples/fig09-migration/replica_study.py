@@ -8,8 +8,8 @@ in.fig09 from independent starts, and the channel width varied at the largest Pe
 
 Each case is one run of in.fig09 (mode full: H = 10, slabs of 0.5, blocks of 20 time units)
 for one (phi, accel, W) in its own folder, resumable (dpdrot.runner.run_case), so the
-study spans sessions. Start k is an independent build and noise (build_seed 5871 +
-1000 (k - 1), seed 34387 + 1000 (k - 1)). The plan:
+study spans sessions. Start k is an independent build and noise (dpdrot.study.start_seeds).
+The plan:
 
 - phi 0.26, W = 8 (the recorded box) at accel 0.023, 0.07, 0.23 (Pe about 1.5, 5, 15):
   3 starts each, 3000 time units after 20, the recorded length (the centre/edge ratio's
@@ -27,7 +27,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "python"))
 
-from dpdrot.study import run_cases, select_cases, study_dir  # noqa: E402
+from dpdrot.study import run_plan, start_seeds  # noqa: E402
 
 H, EQUIL = 10, 20
 # (phi, accel, W, starts, time)
@@ -38,7 +38,7 @@ STATES = ([(0.26, accel, 8, 3, 3000) for accel in (0.023, 0.07, 0.23)]
 
 def case(phi, accel, W, start, time):
     return dict(phi=phi, accel=accel, W=W, H=H, time=time, equil=EQUIL, start=start,
-                build_seed=5871 + 1000 * (start - 1), seed=34387 + 1000 * (start - 1))
+                **start_seeds(start))
 
 
 def tag(c):
@@ -53,11 +53,8 @@ def plan():
 
 
 def main(workers="2", out_dir=None, tags=None):
-    cases = select_cases(plan(), tags, tag, "the migration replica plan")
-    out = Path(out_dir or study_dir("fig09-replicas"))
-    for c in cases:
-        print(f"  {tag(c)}: {c['time']:g} time units")
-    run_cases(HERE / "in.fig09", cases, out, tag, int(workers))
+    run_plan(HERE / "in.fig09", plan(), tag, "the migration replica plan", "fig09-replicas",
+             workers, out_dir, tags)
 
 
 if __name__ == "__main__":

@@ -6,7 +6,8 @@ Lees-Edwards flow, Fig. 8).
 Reverse Poiseuille flow: a body force +g per unit mass in 0 <= y < H and -g in
 H <= y < 2H (fully periodic). For a Newtonian fluid of mass density rho each half
 carries v(s) = (rho g / 2 eta) s (H - s) + c, s measured from that half's edge, with the
-opposite sign in the second half."""
+opposite sign in the second half. channel_halves (which half, and s) and
+channel_quarters (the fold onto s) are the halves' geometry every function here uses."""
 
 from __future__ import annotations
 
@@ -15,6 +16,28 @@ from dataclasses import dataclass
 import numpy as np
 
 from .stats import mean_sem
+
+
+def channel_halves(y, box_height: float):
+    """Where positions y lie in the two channels of a reverse-Poiseuille box: (sign, s),
+    sign +1 in the first half [0, H) (force +g) and -1 in the second, s = y mod H the
+    distance from the lower edge of its half (H = box_height / 2)."""
+    y = np.asarray(y, dtype=float)
+    H = 0.5 * box_height
+    return np.where(np.mod(y, box_height) < H, 1.0, -1.0), np.mod(y, H)
+
+
+def channel_quarters(f, parity: int = +1):
+    """The fold of a profile over the two channels (uniform bins over [0, box_height), a
+    multiple of 4): its four quarter-profiles (4, bins / 4), each in the coordinate s from
+    its channel edge (each half mirrored about its centreline), the second half's values
+    times parity (-1 for the velocity, +1 for densities and volume fractions)."""
+    f = np.asarray(f, dtype=float)
+    if len(f) % 4:
+        raise ValueError(f"{len(f)} bins do not fold into four quarters")
+    q = len(f) // 4
+    return np.stack([f[:q], f[2 * q - 1:q - 1:-1], parity * f[2 * q:3 * q],
+                     parity * f[:3 * q - 1:-1]])
 
 
 @dataclass
@@ -29,13 +52,11 @@ def rpf_viscosity(y, v, box_height: float, rho: float, g: float) -> RPFFit:
     """Fit both halves of a reverse-Poiseuille profile at once (one curvature, one drift).
 
     y: bin centres in [0, box_height); v: mean flow velocity in each bin."""
-    y = np.asarray(y, dtype=float)
     v = np.asarray(v, dtype=float)
     H = 0.5 * box_height
-    first = y < H
-    s = np.where(first, y, y - H)
-    shape = np.where(first, 1.0, -1.0) * s * (H - s)    # v = A shape + c
-    design = np.stack([shape, np.ones_like(y)], axis=1)
+    sign, s = channel_halves(y, box_height)
+    shape = sign * s * (H - s)    # v = A shape + c
+    design = np.stack([shape, np.ones_like(shape)], axis=1)
     (A, c), *_ = np.linalg.lstsq(design, v, rcond=None)
     resid = v - design @ np.array([A, c])
     eta = rho * g / (2.0 * A)
@@ -60,11 +81,10 @@ def rpf_shear_stress(y, box_height: float, rho: float, g: float, signed: bool = 
     signed, S_yx itself (the x-momentum flux across planes of constant y that the body
     force +g below y = H and -g above requires in steady state: +rho g (H/2 - s) in the
     first half, -rho g (H/2 - s) in the second)."""
-    y = np.asarray(y, dtype=float)
+    sign, s = channel_halves(y, box_height)
     H = 0.5 * box_height
-    s = np.mod(y, H)
     if signed:
-        return np.where(np.mod(y, box_height) < H, 1.0, -1.0) * rho * g * (0.5 * H - s)
+        return sign * rho * g * (0.5 * H - s)
     return rho * g * np.abs(0.5 * H - s)
 
 
@@ -101,7 +121,7 @@ def local_viscosity(y, v, box_height: float, rho: float, g: float, spacing: floa
     (where both vanish). Returns (y, rate, stress, eta)."""
     y = np.asarray(y, dtype=float)
     H = 0.5 * box_height
-    first = y < H
+    first = channel_halves(y, box_height)[0] > 0
     mid, rate = local_shear_rate(y[first], np.asarray(v, dtype=float)[first], spacing)
     rate = np.abs(rate)
     stress = rpf_shear_stress(mid, box_height, rho, g)
@@ -117,13 +137,8 @@ def fold_halves(y, f, box_height: float, parity: int):
     y must be bin centres of a uniform grid over [0, box_height) with a multiple of 4 bins.
     Returns (s, mean, spread): spread is the standard deviation of the four quarters,
     the check of the symmetry the fold assumes."""
-    y = np.asarray(y, dtype=float)
-    f = np.asarray(f, dtype=float)
-    n = len(y)
-    if n % 4:
-        raise ValueError(f"{n} bins do not fold into four quarters")
-    quarters = _quarters(f, parity)
-    return y[:n // 4], quarters.mean(axis=0), quarters.std(axis=0, ddof=1)
+    quarters = channel_quarters(f, parity)
+    return channel_quarters(y)[0], quarters.mean(axis=0), quarters.std(axis=0, ddof=1)
 
 
 def fold_weighted(y, blocks, weights, box_height: float, parity: int):
@@ -141,18 +156,15 @@ def fold_weighted(y, blocks, weights, box_height: float, parity: int):
     Returns (s, mean, se, weight): weight the mean of the four quarters' weights over the
     blocks (the folded bin's mean count or density); mean nan where the bin never holds a
     particle, se nan where fewer than two blocks do."""
-    y = np.asarray(y, dtype=float)
     u = np.atleast_2d(np.asarray(blocks, dtype=float))
     w = np.atleast_2d(np.asarray(weights, dtype=float))
     if u.shape != w.shape:
         raise ValueError(f"values {u.shape} and weights {w.shape} differ in shape")
-    if u.shape[1] % 4:
-        raise ValueError(f"{u.shape[1]} bins do not fold into four quarters")
     if np.any(w < 0):
         raise ValueError("a weight is negative")
     # per block, the quarters' sums of weight x value (parity on the value) and of weight
-    S = np.stack([_quarters(wb * ub, parity).sum(axis=0) for ub, wb in zip(u, w)])
-    W = np.stack([_quarters(wb, +1).sum(axis=0) for wb in w])
+    S = np.stack([channel_quarters(wb * ub, parity).sum(axis=0) for ub, wb in zip(u, w)])
+    W = np.stack([channel_quarters(wb).sum(axis=0) for wb in w])
     total = W.sum(axis=0)
     with np.errstate(invalid="ignore", divide="ignore"):
         mean = np.where(total > 0, S.sum(axis=0) / total, np.nan)
@@ -160,15 +172,7 @@ def fold_weighted(y, blocks, weights, box_height: float, parity: int):
         resid = np.where(W > 0, S - mean * W, 0.0)
         se = np.where(n >= 2, np.sqrt(n / np.maximum(n - 1, 1) * (resid**2).sum(axis=0)) / total,
                       np.nan)
-    return y[:u.shape[1] // 4], mean, se, total / (4 * len(u))
-
-
-def _quarters(f, parity: int):
-    """The four quarter-profiles of a profile over two channels, each in the coordinate s
-    from its channel edge (the second half's values times parity)."""
-    q = len(f) // 4
-    return np.stack([f[:q], f[2 * q - 1:q - 1:-1], parity * f[2 * q:3 * q],
-                     parity * f[:3 * q - 1:-1]])
+    return channel_quarters(y)[0], mean, se, total / (4 * len(u))
 
 
 def fold_symmetry_p(counts, bin_width: float, min_width: float):
@@ -221,10 +225,7 @@ def fold_contrasts_p(block_counts, bin_width: float, min_width: float, batches: 
 def _quarter_groups(counts, bin_width: float, min_width: float):
     """The four quarters of a count profile summed into groups of adjacent slabs at least
     min_width wide (the last group takes the remainder): shape (4, groups)."""
-    counts = np.asarray(counts, dtype=float)
-    if len(counts) % 4:
-        raise ValueError(f"{len(counts)} bins do not fold into four quarters")
-    quarters = _quarters(counts, +1)
+    quarters = channel_quarters(counts)
     per_group = max(1, int(np.ceil(min_width / bin_width - 1e-9)))
     edges = list(range(0, quarters.shape[1] - per_group + 1, per_group))[1:]
     return np.stack([g.sum(axis=1) for g in np.split(quarters, edges, axis=1)], axis=1)
@@ -435,9 +436,8 @@ def rpf_stress_from_density(y, mass_density, box_height: float, g: float):
     the first half and -g int_y^{3H/2} rho in the second. With colloids the mass sits at
     their centres, so migration makes rho non-uniform and the stress non-linear; for a
     uniform rho this is rpf_shear_stress(signed=True)."""
-    y = np.asarray(y, dtype=float)
     rho = np.asarray(mass_density, dtype=float)
-    dy = box_height / len(y)
+    dy = box_height / len(rho)
     edges = np.arange(len(y) + 1) * dy
     cumulative = np.concatenate([[0.0], np.cumsum(rho) * dy])     # int_0^edge rho
 
@@ -445,6 +445,6 @@ def rpf_stress_from_density(y, mass_density, box_height: float, g: float):
         return np.interp(x, edges, cumulative)
 
     H = 0.5 * box_height
-    first = np.mod(y, box_height) < H
-    return np.where(first, g * (mass_below(0.5 * H) - mass_below(y)),
-                    -g * (mass_below(1.5 * H) - mass_below(y)))
+    sign = channel_halves(y, box_height)[0]
+    centreline = np.where(sign > 0, 0.5 * H, 1.5 * H)
+    return sign * g * (mass_below(centreline) - mass_below(y))

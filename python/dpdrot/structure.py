@@ -7,7 +7,8 @@ is tilted), described by a Cell. Pairs come from one routine, `pair_vectors`: th
 coordinates are mapped to fractional coordinates of the cell and wrapped, the periodic
 images within the cutoff of the cell's faces are added, and a cKDTree finds every pair
 (the images of a window larger than half the box included), so a sheared box needs no
-special treatment. `rdf` (orthogonal boxes) uses cKDTree's own periodic boxsize."""
+special treatment; `shell_pairs` selects the pairs of a shell (Q6's bonds, contact pairs,
+string links) from them. `rdf` (orthogonal boxes) uses cKDTree's own periodic boxsize."""
 
 from __future__ import annotations
 
@@ -143,28 +144,53 @@ def pair_vectors(x, box, r_max: float):
     return _pairs(x, cell.h, np.asarray(cell.lo, dtype=float), r_max)
 
 
+def shell_pairs(x, box, r_out: float, r_in: float = 0.0):
+    """The pairs of one configuration in the shell r_in <= r < r_out, each once: (i, j, d)
+    as pair_vectors gives them. The one first-shell filter of this module: Q6's bonds
+    (r_out the first minimum of g(r)), contact pairs (a shell about 2R), string links."""
+    i, j, d = pair_vectors(x, box, r_out)
+    if r_in > 0.0:
+        keep = np.linalg.norm(d, axis=1) >= r_in
+        i, j, d = i[keep], j[keep], d[keep]
+    return i, j, d
+
+
 def rdf(frames_a, box, r_max: float, nbins: int, frames_b=None):
     """g(r) between sets a and b (b = a if None), averaged over frames.
 
     frames_a, frames_b: (frames, n, 3) wrapped coordinates in [0, L); box: (3,) lengths,
     or a Cell or one Cell per frame (e.g. a sheared box; then b = a, any r_max).
     Returns bin centres and g normalised by the ideal-gas count of b around each a."""
+    edges = np.linspace(0.0, r_max, nbins + 1)
     if isinstance(box, Cell) or not all(np.isscalar(v) for v in box):
         if frames_b is not None:
             raise ValueError("g(r) in a Cell is between the particles of one set")
-        edges = np.linspace(0.0, r_max, nbins + 1)
-        counts, norm = np.zeros(nbins), 0.0
-        for x, cell in zip(frames_a, cells(box, len(frames_a))):
-            _, _, d = pair_vectors(x, cell, r_max)
-            counts += 2 * np.histogram(np.linalg.norm(d, axis=1), edges)[0]
-            norm += len(x) * (len(x) - 1) / cell.volume
-        shell = 4.0 / 3.0 * np.pi * np.diff(edges**3)
-        return 0.5 * (edges[1:] + edges[:-1]), counts / (shell * norm)
+        counts, norm = _cell_pair_counts(frames_a, box, edges)
+    else:
+        counts, norm = _periodic_pair_counts(frames_a, frames_b, box, edges)
+    shell = 4.0 / 3.0 * np.pi * np.diff(edges**3)
+    return 0.5 * (edges[1:] + edges[:-1]), counts / (shell * norm)
+
+
+def _cell_pair_counts(frames, box, edges):
+    """rdf's pair counts per bin (each pair twice, as a around b) over the frames in a Cell
+    or one per frame, and the sum over frames of N (N - 1) / V."""
+    counts, norm = np.zeros(len(edges) - 1), 0.0
+    for x, cell in zip(frames, cells(box, len(frames))):
+        _, _, d = pair_vectors(x, cell, edges[-1])
+        counts += 2 * np.histogram(np.linalg.norm(d, axis=1), edges)[0]
+        norm += len(x) * (len(x) - 1) / cell.volume
+    return counts, norm
+
+
+def _periodic_pair_counts(frames_a, frames_b, box, edges):
+    """rdf's counts of b around a per bin in an orthogonal box (cKDTree's periodic
+    boxsize, r_max up to half the smallest length), and the sum over frames of
+    N_a N_b / V (N_a (N_a - 1) / V when b is a)."""
     box = np.asarray(box, dtype=float)
-    if r_max > 0.5 * box.min():
+    if edges[-1] > 0.5 * box.min():
         raise ValueError("r_max must not exceed half the smallest box length")
-    edges = np.linspace(0.0, r_max, nbins + 1)
-    counts = np.zeros(nbins)
+    counts = np.zeros(len(edges) - 1)
     same = frames_b is None
     frames_b = frames_a if same else frames_b
     volume = float(np.prod(box))
@@ -180,8 +206,7 @@ def rdf(frames_a, box, r_max: float, nbins: int, frames_b=None):
         counts += np.diff(cum)
         pairs = len(xa) * (len(xb) - 1 if same else len(xb))
         norm += pairs / volume
-    shell = 4.0 / 3.0 * np.pi * np.diff(edges**3)
-    return 0.5 * (edges[1:] + edges[:-1]), counts / (shell * norm)
+    return counts, norm
 
 
 def carnahan_starling_contact(phi):
@@ -224,7 +249,7 @@ def bond_order(x, box, r_cut: float, l: int = 6):
     Q_l = sqrt(4 pi / (2l + 1) sum_m |<Y_lm(bond)>|^2), the average over all bonds.
     Returns (Q_l, number of bonds). An ideal fcc crystal has Q6 = 0.575 (12 neighbours);
     a disordered configuration has Q6 of order 1 / sqrt(bonds) (bond_order_random)."""
-    bonds = pair_vectors(x, box, r_cut)[2]
+    bonds = shell_pairs(x, box, r_cut)[2]
     return _steinhardt(bonds, l), len(bonds)
 
 
@@ -254,6 +279,20 @@ def bond_order_random(n_bonds, l: int = 6):
 # ---- contact pairs and plane-resolved pair distributions --------------------------------
 
 PLANES = {"xy": (0, 1, 2), "xz": (0, 2, 1), "yz": (1, 2, 0)}
+
+
+def in_plane(d, plane: str, half_thickness: float):
+    """The in-plane components (d1, d2) of the pair vectors d whose component normal to
+    the plane ('xy', 'xz', 'yz') is below half_thickness."""
+    a, b, c = PLANES[plane]
+    keep = np.abs(d[:, c]) < half_thickness
+    return d[keep, a], d[keep, b]
+
+
+def folded_angle(d1, d2):
+    """The in-plane angle atan2(d2, d1) of pairs, folded into [0, pi): a pair and its
+    reverse are one."""
+    return np.arctan2(d2, d1) % np.pi
 
 
 @dataclass
@@ -299,12 +338,8 @@ def contact_angles(frames, box, radius: float = R_COLLOID, plane="xy", shell=(1.
     iso = (sector[1] - sector[0]) / 180.0
     thetas, frame = [], {"share": [], "sin2": [], "cos4": []}
     for x, cell in zip(frames, cells(box, len(frames))):
-        _, _, d = pair_vectors(x, cell, shell[1] * radius)
-        d = d[np.linalg.norm(d, axis=1) >= shell[0] * radius]
-        theta = np.concatenate([
-            np.arctan2(d[keep, b], d[keep, a]) % np.pi
-            for a, b, c in (PLANES[p] for p in planes)
-            for keep in [np.abs(d[:, c]) < slab * radius]])
+        _, _, d = shell_pairs(x, cell, shell[1] * radius, shell[0] * radius)
+        theta = np.concatenate([folded_angle(*in_plane(d, p, slab * radius)) for p in planes])
         thetas.append(theta)
         inside = (theta >= np.radians(sector[0])) & (theta < np.radians(sector[1]))
         for name, values in (("share", inside / iso), ("sin2", np.sin(2 * theta)),
@@ -337,14 +372,11 @@ def sector_pair_density(frames, box, radius: float = R_COLLOID, plane: str = "xy
     ring (0, 180) gives the plane's mean contact value. Returns an array (frames,)."""
     if slab > shell[0]:
         raise ValueError("the slab must not exceed the inner radius of the shell")
-    a, b, c = PLANES[plane]
     width = sector[1] - sector[0]
     out = []
     for x, cell in zip(np.asarray(frames, dtype=float), cells(box, len(frames))):
-        _, _, d = pair_vectors(x, cell, shell[1] * radius)
-        r = np.linalg.norm(d, axis=1)
-        d = d[(r >= shell[0] * radius) & (np.abs(d[:, c]) < slab * radius)]
-        theta = np.degrees(np.arctan2(d[:, b], d[:, a]) % np.pi)
+        _, _, d = shell_pairs(x, cell, shell[1] * radius, shell[0] * radius)
+        theta = np.degrees(folded_angle(*in_plane(d, plane, slab * radius)))
         count = np.count_nonzero((theta >= sector[0]) & (theta < sector[1]))
         ideal = (len(x) * (len(x) - 1) / cell.volume * width / 360.0
                  * 2 * np.pi * slab * radius**3 * (shell[1]**2 - shell[0]**2))
@@ -362,7 +394,6 @@ def plane_pair_distribution(frames, box, plane: str, half_thickness: float, r_ma
     that g -> 1 far away. frames: (frames, n, 3); box: one Cell/lengths or one per frame
     (a sheared box through its tilt; a window wider than the box counts the periodic
     images). Returns (bin centres, g) with g[k1, k2] at (centres[k1], centres[k2])."""
-    a, b, c = PLANES[plane]
     edges = np.linspace(-r_max, r_max, nbins + 1)
     counts = np.zeros((nbins, nbins))
     pairs_density = 0.0
@@ -370,8 +401,7 @@ def plane_pair_distribution(frames, box, plane: str, half_thickness: float, r_ma
     for x, cell in zip(frames, cells(box, len(frames))):
         _, _, d = pair_vectors(x, cell, np.sqrt(2 * r_max**2 + half_thickness**2))
         d = np.concatenate([d, -d])                 # both orderings of each pair
-        keep = np.abs(d[:, c]) < half_thickness
-        counts += np.histogram2d(d[keep, a], d[keep, b], bins=[edges, edges])[0]
+        counts += np.histogram2d(*in_plane(d, plane, half_thickness), bins=[edges, edges])[0]
         pairs_density += len(x) * (len(x) - 1) / cell.volume
     cell_volume = (edges[1] - edges[0]) ** 2 * 2 * half_thickness
     centres = 0.5 * (edges[1:] + edges[:-1])
@@ -426,7 +456,7 @@ def disorder(frames, box, radius: float = R_COLLOID, bond_cut: float = BOND_CUT)
     boxes = cells(box, len(frames))
     q6, ratio, closest, close = [], [], np.inf, 0
     for x, cell in zip(frames, boxes):
-        _, _, d = pair_vectors(x, cell, bond_cut * radius)
+        _, _, d = shell_pairs(x, cell, bond_cut * radius)
         q6.append(_steinhardt(d))
         ratio.append(q6[-1] / bond_order_random(len(d))[0])
         r = np.linalg.norm(d, axis=1)
@@ -460,7 +490,7 @@ def find_strings(x, box, radius: float = R_COLLOID, axis: int = 0, link: float =
     others = [k for k in range(3) if k != axis]
     x = np.asarray(x, dtype=float)
     n = len(x)
-    i, j, d = pair_vectors(x, cell, link * 2 * radius)
+    i, j, d = shell_pairs(x, cell, link * 2 * radius)
     linked = np.linalg.norm(d[:, others], axis=1) < offset * radius
     i, j, d = i[linked], j[linked], d[linked]
     graph = coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n))

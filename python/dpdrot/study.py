@@ -34,6 +34,28 @@ def deck_cases(deck: str | Path, mode: str) -> list[dict[str, str]]:
     return [{k: v[i] if len(v) > 1 else v[0] for k, v in lists.items()} for i in range(n)]
 
 
+# Start k of a state is an independent build and noise: the builder's and the pair style's
+# seeds, the decks' defaults for start 1, SEED_STRIDE apart for each further start.
+BUILD_SEED, PAIR_SEED, SEED_STRIDE = 5871, 34387, 1000
+
+
+def start_seeds(start: int) -> dict[str, int]:
+    """The -var seeds of start k (build_seed, seed)."""
+    return dict(build_seed=BUILD_SEED + SEED_STRIDE * (start - 1),
+                seed=PAIR_SEED + SEED_STRIDE * (start - 1))
+
+
+def run_plan(deck: Path, plan: list[dict], tag, what: str, name: str, workers="2",
+             out_dir=None, tags=None, describe=lambda c: f"{c['time']:g} time units"):
+    """A study's command line: the cases of plan whose tags are in tags (all if empty),
+    each printed with describe(case), run by run_cases in out_dir (default study_dir(name))
+    on `workers` processes."""
+    cases = select_cases(plan, tags, tag, what)
+    for c in cases:
+        print(f"  {tag(c)}: {describe(c)}")
+    return run_cases(deck, cases, Path(out_dir or study_dir(name)), tag, int(workers))
+
+
 def study_dir(name: str) -> Path:
     """The default folder of a recorded study: runs_dir()/name (outside the work tree)."""
     return runs_dir() / name
