@@ -4,11 +4,14 @@ quick runs' realization spread, doc/microstructure.md "Realization spread of the
 runs"). The analyses themselves are tested on synthetic configurations with known answers
 in test_structure.py (compressional-axis pairs, hexagonal strings, banded profiles)."""
 
+import subprocess
+import sys
+
 import numpy as np
 
 from dpdrot import rows_by
 
-from conftest import check_csv, check_figure, run_example
+from conftest import REPO, check_csv, check_figure, run_example
 
 # Fig. 5 at Pe 20: <sin 2 theta> (x,y) -0.068 (SD 0.005, quoted SE 0.008), 9 SE from the
 # zero that symmetry fixes at rest, asserted at 3 SE; the (x,z), (y,z) moments scatter by
@@ -89,6 +92,15 @@ def test_fig06_strings_form_from_the_disordered_start(build, tmp_path):
     assert q6[last].mean() > Q6_GROWTH_MIN * q6[0], out
     r, gr = (np.asarray(g[k], dtype=float) for k in ("r_over_R", "g"))
     assert gr[r < NO_PAIR_BELOW].max() == 0 and gr.max() > ORDERED_PEAK_MIN, out
+    # the movie of the transition from the same run: one frame per pick, start and end differ
+    from PIL import Image, ImageChops
+    subprocess.run([sys.executable, str(REPO / "examples/fig06-strings/animate.py"), str(tmp_path),
+                    str(tmp_path / "movie.gif"), "4"], check=True, capture_output=True)
+    movie = Image.open(tmp_path / "movie.gif")
+    assert movie.n_frames == 4
+    first = movie.convert("RGB")
+    movie.seek(3)
+    assert ImageChops.difference(first, movie.convert("RGB")).getbbox() is not None
 
 
 def test_fig08_dilute_profile_is_linear(build, tmp_path):

@@ -59,6 +59,23 @@ def steps_of(dump):
     return np.array([int(block.split("\n", 1)[0]) for block in lines])
 
 
+def along_flow(ax, x, cell, strain, size=12):
+    """The colloids x seen along the flow (projected on (y, z), wrapped into the cell),
+    those in x-strings coloured by string, on ax (one panel of the strip, one frame of the
+    movie)."""
+    s = find_strings(x, cell)
+    (h, lo) = s.plane_cell
+    frac = np.linalg.solve(h, (x[:, 1:] - lo).T).T
+    yz = lo + (frac - np.floor(frac)) @ h.T
+    ax.scatter(*yz[s.label < 0].T, s=size, c="lightgrey")
+    ax.scatter(*yz[s.label >= 0].T, s=size, c=s.label[s.label >= 0] % 10, cmap="tab10",
+               vmin=0, vmax=9)
+    ax.set_aspect("equal")
+    ax.set_title(f"strain {strain:.1f}: {s.fraction:.2f} in strings", fontsize=9)
+    ax.set_xlabel("y")
+    ax.set_ylabel("z")
+
+
 def strip(run, case, frames, boxes, panels=4):
     """fig06_strip.png: the colloids projected on (y, z) at `panels` strains from the start
     to the end, those in x-strings coloured by string (a still of the transition)."""
@@ -66,16 +83,7 @@ def strip(run, case, frames, boxes, panels=4):
     picks = np.linspace(0, len(frames) - 1, panels).round().astype(int)
     out, axes = plt.subplots(1, panels, figsize=(3.2 * panels, 3.4))
     for ax, k in zip(axes, picks):
-        s = find_strings(frames[k], boxes[k])
-        (h, lo) = s.plane_cell
-        frac = np.linalg.solve(h, (frames[k][:, 1:] - lo).T).T
-        yz = lo + (frac - np.floor(frac)) @ h.T
-        ax.scatter(*yz[s.label < 0].T, s=12, c="lightgrey")
-        ax.scatter(*yz[s.label >= 0].T, s=12, c=s.label[s.label >= 0] % 10, cmap="tab10")
-        ax.set_aspect("equal")
-        ax.set_title(f"strain {case['strain'][k]:.1f}: {s.fraction:.2f} in strings", fontsize=9)
-        ax.set_xlabel("y")
-        ax.set_ylabel("z")
+        along_flow(ax, frames[k], boxes[k], case["strain"][k])
     out.suptitle(f"{case['series']} Pe {case['Pe']:g}: colloids seen along the flow (x)")
     out.tight_layout()
     out.savefig(run / "fig06_strip.png", dpi=100)
