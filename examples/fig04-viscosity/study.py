@@ -12,7 +12,10 @@ PLAN
                only), phi = 0.05 (the dilute limit), 0.1-0.6, and the two solvents;
   zero-shear : the rotational model at phi = 0.4, 0.5, 0.6, Pe = 0.25-4 (the plateau);
   green-kubo : the rotational model at rest, phi = 0 and 0.3, every step's stress (the
-               Green-Kubo viscosity, an independent check of the Lees-Edwards values).
+               Green-Kubo viscosity, an independent check of the Lees-Edwards values);
+  matched    : the standard model (std) at phi = 0.2-0.5 at the rotational readings' Pe on
+               its own Brownian scale D0_std = STD_D0_RATIO D0 (the reading and the verdict
+               fixed beforehand: doc/calibration.md, "Standard DPD at matched Peclet").
 Every case runs in its own folder of out_dir (default $DPDROT_RUNS/fig04-PLAN,
 dpdrot.study.study_dir) in segments that survive a kill (dpdrot.runner.run_case), and is
 skipped when it has finished there with the same variables, so an interrupted study
@@ -41,6 +44,10 @@ DT = value("dt_production")
 # Pe per volume fraction: the lowest Pe at which a case reaches its error in affordable time
 # (Figure 4's full mode)
 PE = {0.0: 5, 0.05: 5, 0.1: 2, 0.2: 2, 0.3: 1, 0.4: 1, 0.5: 0.5, 0.6: 0.5}
+# the standard model's own D0 over the decks' rotational D0: kT / zeta_std with its measured
+# drag 0.773 of 6 pi eta_s,std R (eta_s,std 1.651), against kT / (6 pi eta_s R)
+# (doc/calibration.md, "Standard DPD at matched Peclet")
+STD_D0_RATIO = ETA_S / (0.773 * 1.651)
 
 
 def run_length(phi, Pe, L, eps, eta_s=ETA_S):
@@ -95,7 +102,18 @@ def plan(name):
         # window of 5, 8 % at the suspension's 50
         return [dict(series="rot", phi=phi, Pe=0, dt=DT, L=10, time=time, equil=50,
                      every_step="yes") for phi, time in ((0.0, 600), (0.3, 1500))]
-    raise SystemExit(f"study.py: unknown plan {name}: use readings, zero-shear or green-kubo")
+    if name == "matched":
+        # the deck's Pe is on the rotational scale: the standard model's Pe times its D0 ratio
+        # both solvents and the rotational model at its Pe with this build (the verdict's
+        # reference), then std on its own scale at L = 10 beside them and at L = 20, the
+        # paper's box (the same cost: the run for a given error is 8 times shorter)
+        phis = (0.2, 0.3, 0.4, 0.5)
+        return ([case("rot", 0.0, eps=0.02), case("std", 0.0, eps=0.02)]
+                + [case("rot", phi, eps=0.03) for phi in phis]
+                + [case("std", phi, Pe=round(PE[phi] * STD_D0_RATIO, 2), L=L, eps=0.03)
+                   for L in (10, 20) for phi in phis])
+    raise SystemExit(f"study.py: unknown plan {name}: use readings, zero-shear, green-kubo "
+                     "or matched")
 
 
 def tag(c):
