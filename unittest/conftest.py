@@ -115,6 +115,13 @@ run 1000
 """
 
 
+# |L| conserved to the round-off of 1000 steps' force sums, relative (measured 4e-15 under
+# nve/sphere, 9e-12 under mvv/rot lambda 0.65)
+ANGULAR_MOMENTUM_REL_TOL = 1e-10
+# set by hand: the orbital part's exchange with the spins, far above that round-off
+SPIN_EXCHANGE_MIN = 1e-6
+
+
 def check_angular_momentum(build, tmp_path, integrator):
     # non-periodic box: orbital (m r x v) plus spin (I omega, I = INERTIA_FACTOR m R^2) is
     # conserved
@@ -124,6 +131,6 @@ def check_angular_momentum(build, tmp_path, integrator):
     assert scale > 1.0    # the cluster does carry angular momentum
     rel = np.abs(L - L[0]).max() / scale
     print(f"\nMEASURED angular momentum drift ({integrator}), relative: {rel:.2e} of |L| = {scale:.3g}")
-    assert rel < 1e-10, rel
+    assert rel < ANGULAR_MOMENTUM_REL_TOL, rel
     # and spin really is exchanged: the orbital part alone changes
-    assert np.ptp(th["c_L[4]"]) > 1e-6 * scale
+    assert np.ptp(th["c_L[4]"]) > SPIN_EXCHANGE_MIN * scale

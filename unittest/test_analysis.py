@@ -14,6 +14,53 @@ SIGMAS = 3
 EXACT_REL_TOL = 1e-9
 # the cubic spline's central differences of an exact parabola: its round-off and end effects
 SPLINE_TOL = 1e-6
+# "measured": the test's estimator rerun on more seeds (100-400 series) or on its own data
+# mean of 40 block SEMs (20 blocks): bias -2 %, SE 2.5 % (measured); ~6 SE
+BLOCK_SEM_REL_TOL = 0.15
+# SD of 40 (60) means: its SE 1/sqrt(2 (n - 1)) = 11 % (9 %); 2.7 (3.3) SE
+MEANS_SD_REL_TOL = 0.3
+# mean of 60 tau-based SEMs: bias -2.4 %, SE 2.1 % (measured); ~6 SE
+TAU_SEM_REL_TOL = 0.12
+# mean of 60 N / (2 tau): bias +8 %, SE 3.2 % (measured); the bias + 3.7 SE
+NBLOCKS_REL_TOL = 0.2
+# one white series' SEM: bias +1 %, SD 1.9 % (measured); ~5 SD
+WHITE_SEM_REL_TOL = 0.1
+# D fitted from 200 walkers: SD 0.8 % over 8 seeds (measured); ~4 SD
+DIFFUSION_REL_TOL = 0.03
+# set by hand: the inner compared shell (~25000 pairs) scatters by 0.6 %; measured max 0.01
+RDF_IDEAL_TOL = 0.05
+LATTICE_PEAK_TOL = 0.05         # one bin of the lattice rdf (1.5 / 30)
+# set by hand: the mean of 50 fits scatters by 0.05 % in eta, 1.3e-4 in the offset
+# (measured); the offset's bound is 10 % of the drift
+RPF_ETA_REL_TOL, RPF_OFFSET_TOL = 0.01, 0.002
+# set by hand: the rms residual of 80 points of noise 0.01 (measured 0.0093-0.0106)
+RESIDUAL_REL_TOL = 0.3
+# set by hand (the docstring's 1 %): the method errs by 3e-4 on 400 exact bins (measured)
+LOCAL_VISCOSITY_REL_TOL = 0.01
+# set by hand: the centre polynomial on the Cross profile errs by 0.18 % (measured)
+CENTRE_FIT_REL_TOL = 0.02
+DETECT_P = 0.001                # a broken symmetry is flagged at p below 0.1 % (the docstrings')
+DETECT_FRACTION = 0.95          # set by hand, "nearly always": 200 of 200 flagged (measured)
+# set by hand: between the mean lag-1 at c = 0.5 (-0.09) and at c = 0.98 (0.20-0.23, measured)
+LAG1_MIN = 0.2
+FOLD_SPREAD_MIN = 0.04          # 80 % of the exact 0.05 (SD of 4 quarters, one offset by 0.1)
+# set by hand: the bin-averaged cross-section pi (R^2 - h^2 / 12) is exact (measured 1e-16)
+CROSS_SECTION_REL_TOL = 1e-3
+HASIMOTO_DILUTE_TOL = 1e-4      # set by hand: K - 1 at R / L = 1e-6 is 2.8e-6
+# the next order of K - 1 at R / L = 1e-3 is 2.837 R / L relative: 0.3 %
+HASIMOTO_LEADING_REL_TOL = 0.01
+# set by hand: Yeh-Hummer and Hasimoto differ at 2nd order in R / L (measured 3e-5, L = 50)
+YEH_HUMMER_REL_TOL = 2e-3
+# set by hand: 3 grid spacings (0.01) in position, 4 SD of the points' noise (0.02) in height
+PEAK_POSITION_TOL, PEAK_HEIGHT_TOL = 0.03, 0.08
+# set by hand: the 36 cells' mean -0.5 %, SD 0.02 (measured)
+PLANE_MEAN_REL_TOL, PLANE_SD_MAX = 0.03, 0.15
+# Bicerano's slope 1.6 / 0.65 is 1.5 % below 2.5 (the others 3e-4 at phi 1e-4)
+EINSTEIN_SLOPE_REL_TOL = 0.02
+# set by hand: stress_mean's larger of two SEs is biased up, +6.7 % (SE 1.5 %, measured)
+LE_ERROR_REL_TOL = 0.1
+# np.gradient at h = 0.25 on a unit-width Gaussian: 0.7 % (measured)
+GRADIENT_REL_TOL = 0.02
 
 
 def test_block_average_of_correlated_series():
@@ -32,8 +79,8 @@ def test_block_average_of_correlated_series():
         sems.append(s.sem)
         means.append(s.mean)
     expected = np.sqrt((1 + c) / (1 - c) / n)
-    assert np.mean(sems) == pytest.approx(expected, rel=0.15)
-    assert np.std(means) == pytest.approx(expected, rel=0.3)
+    assert np.mean(sems) == pytest.approx(expected, rel=BLOCK_SEM_REL_TOL)
+    assert np.std(means) == pytest.approx(expected, rel=MEANS_SD_REL_TOL)
 
 
 def test_correlated_mean_finds_the_correlation_time():
@@ -51,11 +98,11 @@ def test_correlated_mean_finds_the_correlation_time():
         means.append(s.mean)
         samples.append(s.nblocks)
     expected = np.sqrt((1 + c) / (1 - c) / n)
-    assert np.mean(sems) == pytest.approx(expected, rel=0.12)
-    assert np.std(means, ddof=1) == pytest.approx(expected, rel=0.3)
-    assert np.mean(samples) == pytest.approx(n / (2 * 19.5), rel=0.2)
+    assert np.mean(sems) == pytest.approx(expected, rel=TAU_SEM_REL_TOL)
+    assert np.std(means, ddof=1) == pytest.approx(expected, rel=MEANS_SD_REL_TOL)
+    assert np.mean(samples) == pytest.approx(n / (2 * 19.5), rel=NBLOCKS_REL_TOL)
     white = correlated_mean(rng.normal(size=n))
-    assert white.sem == pytest.approx(1 / np.sqrt(n), rel=0.1)
+    assert white.sem == pytest.approx(1 / np.sqrt(n), rel=WHITE_SEM_REL_TOL)
 
 
 def test_diffusion_of_random_walk():
@@ -65,7 +112,7 @@ def test_diffusion_of_random_walk():
     x = np.cumsum(steps, axis=0)
     lags, msd = msd_multi_origin(x, 50)
     est = diffusion_coefficient(lags * dt, msd.mean(axis=1), fit_from=0.5)
-    assert est == pytest.approx(D, rel=0.03)
+    assert est == pytest.approx(D, rel=DIFFUSION_REL_TOL)
 
 
 def test_rdf_of_ideal_gas_is_one_and_excludes_overlaps():
@@ -73,12 +120,12 @@ def test_rdf_of_ideal_gas_is_one_and_excludes_overlaps():
     box = np.array([10.0, 10.0, 10.0])
     frames = rng.uniform(0, 10, size=(20, 2000, 3))
     r, g = rdf(frames, box, 4.0, 20)
-    assert np.allclose(g[2:], 1.0, atol=0.05)
+    assert np.allclose(g[2:], 1.0, atol=RDF_IDEAL_TOL)
     # a simple cubic lattice: first neighbours at exactly the lattice spacing
     grid = np.stack(np.meshgrid(*[np.arange(10.0)] * 3, indexing="ij"), -1).reshape(-1, 3)
     r, g = rdf(grid[None] + 0.5, box, 1.5, 30)
     assert g[r < 0.95].max() == 0.0
-    assert r[np.argmax(g)] == pytest.approx(1.0, abs=0.05)
+    assert r[np.argmax(g)] == pytest.approx(1.0, abs=LATTICE_PEAK_TOL)
 
 
 def test_parse_thermo_reads_each_run():
@@ -108,9 +155,9 @@ def test_rpf_fit_recovers_viscosity_from_noisy_profile():
     fits = [rpf_viscosity(y, v + rng.normal(scale=0.01, size=y.size), L, rho, g)
             for _ in range(50)]
     etas = np.array([f.eta for f in fits])
-    assert np.mean(etas) == pytest.approx(eta, rel=0.01)
-    assert np.mean([f.offset for f in fits]) == pytest.approx(drift, abs=0.002)
-    assert fits[0].residual == pytest.approx(0.01, rel=0.3)
+    assert np.mean(etas) == pytest.approx(eta, rel=RPF_ETA_REL_TOL)
+    assert np.mean([f.offset for f in fits]) == pytest.approx(drift, abs=RPF_OFFSET_TOL)
+    assert fits[0].residual == pytest.approx(0.01, rel=RESIDUAL_REL_TOL)
     # a Newtonian profile's centre curvature gives the same viscosity
     eta0, vc = centre_fit(y, v, centre=H / 2, halfwidth=H / 3, rho=rho, g=g)
     assert eta0 == pytest.approx(eta, rel=EXACT_REL_TOL)
@@ -164,10 +211,11 @@ def test_profile_method_recovers_the_viscosity_law(law):
     y, v, rho, g = synthetic_rpf(rate_of)
     mid, rate, stress, eta = local_viscosity(y, v, 20.0, rho, g, spacing=0.1, margin=1.0)
     assert len(mid) > 50
-    assert np.allclose(eta, eta_of(rate), rtol=0.01), np.max(np.abs(eta / eta_of(rate) - 1))
+    assert np.allclose(eta, eta_of(rate), rtol=LOCAL_VISCOSITY_REL_TOL), \
+        np.max(np.abs(eta / eta_of(rate) - 1))
     if law == "cross":
         eta_c, _ = centre_fit(y, v, centre=5.0, halfwidth=1.0, rho=rho, g=g)
-        assert eta_c == pytest.approx(eta0, rel=0.02)
+        assert eta_c == pytest.approx(eta0, rel=CENTRE_FIT_REL_TOL)
 
 
 def test_fold_symmetry_p_is_calibrated_and_sees_an_asymmetry():
@@ -183,7 +231,7 @@ def test_fold_symmetry_p_is_calibrated_and_sees_an_asymmetry():
     assert abs(np.mean(p < 0.5) - 0.5) < SIGMAS * np.sqrt(0.25 / draws)
     rate = np.r_[np.full(20, 16.0), np.full(20, 8.0)]
     p = np.array([fold_symmetry_p(rng.poisson(rate), 0.5, 2.0) for _ in range(200)])
-    assert np.mean(p < 0.001) > 0.95
+    assert np.mean(p < DETECT_P) > DETECT_FRACTION
     with pytest.raises(ValueError):
         fold_symmetry_p(np.ones(38), 0.5, 2.0)
 
@@ -210,8 +258,9 @@ def test_fold_contrasts_p_on_correlated_blocks():
     assert abs(np.mean(p < 0.01) - 0.01) < SIGMAS * np.sqrt(0.01 * 0.99 / draws)
     assert abs(np.mean(p < 0.5) - 0.5) < SIGMAS * np.sqrt(0.25 / draws)
     tilted = np.r_[np.full(20, 4.8), np.full(20, 4.0)]
-    assert all(fold_contrasts_p(blocks(tilted), 0.5, 2.0)[0] < 0.001 for _ in range(10))
-    assert np.mean([fold_contrasts_p(blocks(flat, c=0.98), 0.5, 2.0)[1] for _ in range(20)]) > 0.2
+    assert all(fold_contrasts_p(blocks(tilted), 0.5, 2.0)[0] < DETECT_P for _ in range(10))
+    assert np.mean([fold_contrasts_p(blocks(flat, c=0.98), 0.5, 2.0)[1]
+                    for _ in range(20)]) > LAG1_MIN
 
 
 def test_fold_halves_and_sphere_volume_fraction():
@@ -225,7 +274,7 @@ def test_fold_halves_and_sphere_volume_fraction():
     v = sign * s * (H - s)
     s_fold, mean, spread = fold_halves(y, v, 20.0, parity=-1)
     assert np.allclose(mean, (s_fold * (H - s_fold))) and np.allclose(spread, 0)
-    assert fold_halves(y, v + 0.1 * (y < 5), 20.0, parity=-1)[2].max() > 0.04
+    assert fold_halves(y, v + 0.1 * (y < 5), 20.0, parity=-1)[2].max() > FOLD_SPREAD_MIN
     with pytest.raises(ValueError):
         fold_halves(y[:-2], v[:-2], 19.0, parity=-1)
     R, period = 0.98, 20.0
@@ -236,7 +285,7 @@ def test_fold_halves_and_sphere_volume_fraction():
     one[100] = 1.0 / 0.1                     # one centre per unit area in a bin of 0.1
     phi = sphere_volume_fraction(yb, one, R, period)
     assert phi.sum() * 0.1 == pytest.approx(4 / 3 * np.pi * R**3, rel=EXACT_REL_TOL)
-    assert phi[100] == pytest.approx(np.pi * (R**2 - 0.05**2 / 3) , rel=1e-3)
+    assert phi[100] == pytest.approx(np.pi * (R**2 - 0.05**2 / 3) , rel=CROSS_SECTION_REL_TOL)
     assert phi[np.abs(yb - yb[100]) > R + 0.1].max() == 0
 
 
@@ -269,9 +318,10 @@ def test_hydrodynamic_references():
     from dpdrot.hydro import (drag_radius, hasimoto_factor, stokes_einstein_radius,
                               torque_radius, unbounded_diffusion)
     from dpdrot.params import ETA_S as eta, R_COLLOID as R
-    assert hasimoto_factor(1.0, 1e6) == pytest.approx(1.0, abs=1e-4)
+    assert hasimoto_factor(1.0, 1e6) == pytest.approx(1.0, abs=HASIMOTO_DILUTE_TOL)
     # leading periodic correction: K ~ 1 + 1.7601 c^(1/3) = 1 + 2.837 R / L
-    assert hasimoto_factor(0.1, 100.0) - 1 == pytest.approx(2.837 * 0.1 / 100, rel=0.01)
+    assert hasimoto_factor(0.1, 100.0) - 1 == pytest.approx(2.837 * 0.1 / 100,
+                                                            rel=HASIMOTO_LEADING_REL_TOL)
     for L in (8.0, 12.0, None):
         K = 1.0 if L is None else hasimoto_factor(R, L)
         assert drag_radius(6 * np.pi * eta * R * K, eta, L) == pytest.approx(R, rel=EXACT_REL_TOL)
@@ -280,7 +330,7 @@ def test_hydrodynamic_references():
     L = 50.0
     d_box = 1 / (6 * np.pi * eta * R * hasimoto_factor(R, L))
     assert unbounded_diffusion(d_box, eta, L) == pytest.approx(1 / (6 * np.pi * eta * R),
-                                                               rel=2e-3)
+                                                               rel=YEH_HUMMER_REL_TOL)
     assert stokes_einstein_radius(1 / (6 * np.pi * eta * R), eta) == pytest.approx(R)
 
 
@@ -293,7 +343,8 @@ def test_hard_sphere_contact_and_first_peak():
     g = np.where(r < 2, 0.0, 1 + 1.5 * np.exp(-(r - 2.05) ** 2 / 0.01)) + rng.normal(0, 0.02, r.size)
     g[r < 2] = 0
     pos, height = first_peak(r, g, r_min=1.0, window=0.3)
-    assert pos == pytest.approx(2.05, abs=0.03) and height == pytest.approx(2.5, abs=0.08)
+    assert pos == pytest.approx(2.05, abs=PEAK_POSITION_TOL)
+    assert height == pytest.approx(2.5, abs=PEAK_HEIGHT_TOL)
 
 
 def test_plane_pair_distribution_of_ideal_gas_and_of_a_lattice():
@@ -302,7 +353,7 @@ def test_plane_pair_distribution_of_ideal_gas_and_of_a_lattice():
     box = np.array([10.0, 10.0, 10.0])
     frames = rng.uniform(0, 10, size=(20, 400, 3))
     c, g = plane_pair_distribution(frames, box, "xy", 0.5, 3.0, 6)
-    assert g.mean() == pytest.approx(1.0, rel=0.03) and g.std() < 0.15
+    assert g.mean() == pytest.approx(1.0, rel=PLANE_MEAN_REL_TOL) and g.std() < PLANE_SD_MAX
     # a square lattice of spacing 2 in x and y (z constant): peaks at (+-2, 0), (0, +-2)
     grid = np.stack(np.meshgrid(np.arange(0, 10, 2.0), np.arange(0, 10, 2.0), [5.0]),
                     -1).reshape(-1, 3)
@@ -320,7 +371,7 @@ def test_empirical_viscosities_and_lees_edwards_estimate():
     for name, fn in EMPIRICAL.items():
         assert fn(0.0) == pytest.approx(1.0)
         slope = (fn(phi) - 1) / phi
-        assert slope == pytest.approx(2.5, rel=0.02), name
+        assert slope == pytest.approx(2.5, rel=EINSTEIN_SLOPE_REL_TOL), name
     assert bicerano(0.5) == pytest.approx((1 - 0.5 / 0.65) ** -2 * (1 - 0.2 / 0.65 + 0.34 * (0.5 / 0.65) ** 2))
     # white stress noise around -eta * rate: the estimate recovers eta and its error
     rng = np.random.default_rng(4)
@@ -331,7 +382,7 @@ def test_empirical_viscosities_and_lees_edwards_estimate():
         ests.append(e)
         errs.append(de)
     expected = sd / rate / np.sqrt(n)
-    assert np.mean(errs) == pytest.approx(expected, rel=0.1)
+    assert np.mean(errs) == pytest.approx(expected, rel=LE_ERROR_REL_TOL)
     assert np.mean(ests) == pytest.approx(eta, abs=SIGMAS * expected / np.sqrt(30))
     r, dr = ratio_error(6.0, 0.3, 2.0, 0.1)
     assert r == 3.0 and dr == pytest.approx(3.0 * np.hypot(0.05, 0.05))
@@ -348,7 +399,8 @@ def test_rpf_stress_from_density_is_the_force_balance():
     S = rpf_stress_from_density(y, rho, 20.0, 0.07)
     slope = np.gradient(S, y)
     inner = (np.abs(np.mod(y, 10.0) - 5.0) < 4) & (y > 1) & (y < 19)
-    assert np.allclose(slope[inner] * np.where(y[inner] < 10, -1, 1), 0.07 * rho[inner], rtol=0.02)
+    assert np.allclose(slope[inner] * np.where(y[inner] < 10, -1, 1), 0.07 * rho[inner],
+                       rtol=GRADIENT_REL_TOL)
 
 
 def test_relaxation_fit_and_first_crossing():

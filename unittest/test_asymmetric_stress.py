@@ -29,6 +29,8 @@ STEPS = 3
 SUM_TOL, REORDERED_SUM_TOL, ANGULAR_MOMENTUM_TOL = 1e-12, 1e-10, 1e-9
 # a part "carries stress": above round-off by far (the test can fail)
 NONZERO = 1e-6
+# set by hand: the antisymmetric part is at least 10 % of the component (a large signal)
+ANTISYMMETRIC_MIN = 0.1
 # Lees-Edwards solvent: p_xy and p_yx agree within 3 SE and 2 % of p_yx; eta within 3 SE
 # of ETA_S (its own error a small fraction of this run's, doc/calibration.md); frozen spins:
 # -<p_yx>/rate against RPF within 3 combined SE, and p_xy 10 SE off it (the test sees it)
@@ -122,7 +124,7 @@ def check_identities(out, th, integrator):
         else:
             lhs, rhs = sign * A, -torque[:, axis]
         # the antisymmetric part is large here: the test can fail
-        assert np.abs(pr[:, ab] - pr[:, ba]).max() > 0.1 * np.abs(pr[:, ab]).max()
+        assert np.abs(pr[:, ab] - pr[:, ba]).max() > ANTISYMMETRIC_MIN * np.abs(pr[:, ab]).max()
         worst = max(worst, np.abs(lhs - rhs).max() / np.abs(rhs).max())
     assert worst < ANGULAR_MOMENTUM_TOL, worst
     return sum_err, worst

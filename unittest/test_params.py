@@ -13,6 +13,8 @@ from dpdrot.params import COLLOID_STANDARD_SET, PROVISIONAL_SET, SHIPPED_SET, ST
 
 # a claim of a value: "name = 1.2", "a = 600", "rc 1.32"-like numbers after '=' or ':'
 CLAIM = re.compile(r"[=:]\s*[-+]?\d")
+# write_coeff and thermo print %.15g, read back: round-off of 15 digits (5e-15), with room
+ROUND_OFF = 1e-12
 
 
 @pytest.mark.parametrize("path", [SHIPPED_SET, STANDARD_SET, COLLOID_STANDARD_SET, PROVISIONAL_SET],
@@ -89,7 +91,7 @@ run 0
         assert set(got) == set(want)
         for key in want:
             for name, v in want[key].items():
-                assert got[key][name] == pytest.approx(v, rel=1e-12), (path.name, key, name)
+                assert got[key][name] == pytest.approx(v, rel=ROUND_OFF), (path.name, key, name)
         th = parse_thermo(proc.stdout)[-1]
-        assert th["v_rmax"][0] == pytest.approx(params.value("R_colloid", path), rel=1e-12)
-        assert th["v_mass2"][0] == pytest.approx(params.value("m_colloid", path), rel=1e-12)
+        assert th["v_rmax"][0] == pytest.approx(params.value("R_colloid", path), rel=ROUND_OFF)
+        assert th["v_mass2"][0] == pytest.approx(params.value("m_colloid", path), rel=ROUND_OFF)

@@ -22,6 +22,12 @@ NGROUPS = 8
 RATE = 2.0
 DT = 0.01
 FRAME = 25    # steps between MSD frames
+# two independent estimates: 3.5 combined SE, 5e-4 two-sided false alarms each, ~0.2 % for
+# the four comparisons
+SIGMAS = 3.5
+# set by hand: SEs below 3 % of D and 5 % of eta, so that the test resolves ~15 % in D
+# (3.5 sqrt(2) 3 %) and ~25 % in eta
+D_SE_MAX_REL, ETA_SE_MAX_REL = 0.03, 0.05
 
 
 def header(plugin, shear):
@@ -68,7 +74,7 @@ def test_reduces_to_stock_lammps(build, tmp_path, case):
     report = (f"{case}: D {a[0]:.4f}+-{a[1]:.4f} vs {b[0]:.4f}+-{b[1]:.4f}; "
               f"eta {a[2]:.4f}+-{a[3]:.4f} vs {b[2]:.4f}+-{b[3]:.4f}")
     print("\nMEASURED " + report)
-    assert abs(a[0] - b[0]) < 3.5 * np.hypot(a[1], b[1]), report
-    assert abs(a[2] - b[2]) < 3.5 * np.hypot(a[3], b[3]), report
+    assert abs(a[0] - b[0]) < SIGMAS * np.hypot(a[1], b[1]), report
+    assert abs(a[2] - b[2]) < SIGMAS * np.hypot(a[3], b[3]), report
     # the error bars are tight enough for the comparison to mean something
-    assert a[1] < 0.03 * a[0] and a[3] < 0.05 * a[2], report
+    assert a[1] < D_SE_MAX_REL * a[0] and a[3] < ETA_SE_MAX_REL * a[2], report

@@ -43,6 +43,9 @@ OUTPUTS = ("temps.dat", "atoms.dump", "final.dump")
 # random kills, each at a moment drawn over 15-60 % of an uninterrupted case's duration
 # after the (re)start
 RANDOM_KILLS = 6
+# set by hand: at least half the kills land while the case runs, and at least two resumes
+# start from a restart, for the test to exercise resuming
+MIN_LANDED_KILLS, MIN_RESUMES = RANDOM_KILLS // 2, 2
 
 
 def deck_file(tmp_path):
@@ -129,8 +132,8 @@ def test_random_kills_resume_bitwise(build, reference, tmp_path):
         if killed == RANDOM_KILLS or (case / "done").exists():
             break
     finish(deck, case, build)
-    assert killed >= RANDOM_KILLS // 2, "too few kills landed while the case ran"
-    assert len(resumed_from) >= 2, "too few kills were resumed from a restart"
+    assert killed >= MIN_LANDED_KILLS, "too few kills landed while the case ran"
+    assert len(resumed_from) >= MIN_RESUMES, "too few kills were resumed from a restart"
     assert_same_outputs(case, ref)
 
 

@@ -10,6 +10,8 @@ from dpdrot.params import INERTIA_FACTOR
 # the conservative forces under the fix against those of a run without friction: the same
 # sum, to round-off
 FORCE_REL_TOL = 1e-12
+# set by hand: the friction and noise change the forces by at least 10 % of their scale
+FRICTION_FORCE_MIN = 0.1
 # the spins' kT under another inertia factor: resolved to 0.005 (3000 steps), within 4 SE
 OTHER_INERTIA = 0.5
 SPIN_KT_SE_MAX, SPIN_KT_SIGMAS = 0.005, 4
@@ -57,7 +59,7 @@ def test_conservative_only_while_fixed_full_after_unfix(build, tmp_path):
     assert np.abs(fixed[:, 4:]).max() == 0.0
     # after unfix: the full forces again, bit for bit
     assert np.array_equal(unfixed, full)
-    assert np.abs(full[:, 1:4] - cons[:, 1:4]).max() > 0.1 * scale
+    assert np.abs(full[:, 1:4] - cons[:, 1:4]).max() > FRICTION_FORCE_MIN * scale
     assert np.abs(full[:, 4:]).max() > 0.0
 
 

@@ -12,6 +12,9 @@ from dpdrot import block_average, parse_thermo, run_deck
 BOLTZ = 0.0019872067
 MVV2E = 48.88821291**2
 T = 300.0
+# the statistics resolve 1 % (4 SE with SE < 0.25 %): a wrong kT or a missing ftm2v is off by
+# orders of magnitude, the time-step error at this dt is smaller (set by hand)
+SIGMAS, SE_MAX_REL = 4, 0.0025
 
 # the shipped solvent in DPD units (rc = 1, m = 1, kT = 1: a = 25, gamma = 4.5, s = 0.25,
 # R = 0.27, density 3) with rc = 10 A, m = 100 g/mol and kT = boltz * 300 K
@@ -60,7 +63,5 @@ run {steps}
     print(f"\nMEASURED units real, {integrator}, T = {T}:",
           {k: str(v) for k, v in stats.items()})
     for name, stat in stats.items():
-        # the statistics resolve 1 % (4 SE with SE < 0.25 %): a wrong kT or a missing
-        # ftm2v is off by orders of magnitude, the time-step error at this dt is smaller
-        assert stat.sem < 0.0025 * T, (name, str(stat))
-        assert abs(stat.mean - T) < 4 * stat.sem, (name, str(stat))
+        assert stat.sem < SE_MAX_REL * T, (name, str(stat))
+        assert abs(stat.mean - T) < SIGMAS * stat.sem, (name, str(stat))
