@@ -28,6 +28,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -294,7 +297,7 @@ void PairDPDRot::init_style()
   if (neigh_own && !own_list_active && comm->me == 0)
     utils::logmesg(lmp, "Pair dpd/rot: LAMMPS's neighbor list ({})\n", why);
   if (own_list_active) {
-    paged_list(own_list, false);
+    paged_list(own_list, own_list_pages, false);
     list = own_list;
     own_list_build = -1;
     ghost_pairs_requested = false;
@@ -353,45 +356,65 @@ void PairDPDRot::refresh_own_list()
   cells.setup(ntypes, range_sq.data(), geometry);
   cells.bin(flat_rows(atom->x), atom->type, nall);
 
-  fill_list(own_list, nlocal, false);
+  paged_list(own_list, own_list_pages, false);
+  fill_list(own_list, own_list_pages, nlocal, false);
   if (!ghost_pairs_requested) return;
-  paged_list(own_ghost_list, true);
-  fill_list(own_ghost_list, nall, true);
+  paged_list(own_ghost_list, own_ghost_list_pages, true);
+  fill_list(own_ghost_list, own_ghost_list_pages, nall, true);
 }
 
-/* a list of this style's own, with pages of the current neigh_modify one/page (made
-   anew when they changed); ghost: rows for every copy (NeighList::grow) */
-void PairDPDRot::paged_list(NeighList *&l, bool ghost)
+/* a list of this style's own, with pages of the current neigh_modify one/page, one per
+   thread of comm->nthreads (NeighList::setup_pages; made anew when any of them changed);
+   ghost: rows for every copy (NeighList::grow) */
+void PairDPDRot::paged_list(NeighList *&l, int &pages, bool ghost)
 {
-  if (l && l->pgsize == neighbor->pgsize && l->oneatom == neighbor->oneatom) return;
+  if (l && l->pgsize == neighbor->pgsize && l->oneatom == neighbor->oneatom &&
+      pages == comm->nthreads)
+    return;
   delete l;
   l = new NeighList(lmp);
   l->ghost = ghost ? 1 : 0;
   l->setup_pages(neighbor->pgsize, neighbor->oneatom);
+  pages = comm->nthreads;
 }
 
 /* the rows of atoms [0, nrows) of list l from the cells: the half list of the owned atoms,
-   or (all_copies) every pair of two copies once */
-void PairDPDRot::fill_list(NeighList *l, int nrows, bool all_copies)
+   or (all_copies) every pair of two copies once; contiguous stretches of rows on threads,
+   each into its own page */
+void PairDPDRot::fill_list(NeighList *l, int pages, int nrows, bool all_copies)
 {
   const int nlocal = atom->nlocal;
   const double *const x = flat_rows(atom->x);
   l->grow(nlocal, nlocal + atom->nghost);
-  MyPage<int> *const page = l->ipage;
-  page->reset();
-  for (int i = 0; i < nrows; i++) {
-    int *const out = page->vget();
-    const int n = all_copies
-        ? cells.neighbors<true>(i, x, atom->type, atom->tag, nlocal, out, l->oneatom)
-        : cells.neighbors<false>(i, x, atom->type, atom->tag, nlocal, out, l->oneatom);
-    if (n < 0)
-      error->one(FLERR, "Pair dpd/rot: more than {} neighbors of atom {}: boost neigh_modify one",
-                 l->oneatom, atom->tag[i]);
-    l->ilist[i] = i;
-    l->numneigh[i] = n;
-    l->firstneigh[i] = out;
-    page->vgot(n);
-    if (page->status()) error->one(FLERR, "Pair dpd/rot: neighbor list overflow, boost neigh_modify one");
+  const int nthreads = std::max(1, std::min(list_threads, pages));
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
+#endif
+  {
+#if defined(_OPENMP)
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+    const int t = 0, nt = 1;
+#endif
+    MyPage<int> *const page = l->ipage + t;
+    page->reset();
+    const int first = static_cast<int>(static_cast<int64_t>(nrows) * t / nt);
+    const int last = static_cast<int>(static_cast<int64_t>(nrows) * (t + 1) / nt);
+    for (int i = first; i < last; i++) {
+      int *const out = page->vget();
+      const int n = all_copies
+          ? cells.neighbors<true>(i, x, atom->type, atom->tag, nlocal, out, l->oneatom)
+          : cells.neighbors<false>(i, x, atom->type, atom->tag, nlocal, out, l->oneatom);
+      if (n < 0)
+        error->one(FLERR, "Pair dpd/rot: more than {} neighbors of atom {}: boost neigh_modify one",
+                   l->oneatom, atom->tag[i]);
+      l->ilist[i] = i;
+      l->numneigh[i] = n;
+      l->firstneigh[i] = out;
+      page->vgot(n);
+      if (page->status())
+        error->one(FLERR, "Pair dpd/rot: neighbor list overflow, boost neigh_modify one");
+    }
   }
   l->inum = std::min(nrows, nlocal);
   l->gnum = nrows - l->inum;

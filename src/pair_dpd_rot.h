@@ -124,8 +124,12 @@ class PairDPDRot : public Pair, public DPDRot::SweptPair, public DPDRotAsym::Sou
   DPDRot::TypeCells cells;
   bool own_list_possible(std::string &why) const;
   void refresh_own_list();
-  void fill_list(class NeighList *l, int nrows, bool all_copies);
-  void paged_list(class NeighList *&l, bool ghost);
+  // the rows are filled on list_threads threads (the /omp style: package omp's), each from
+  // its own page of the list: the same rows for any number
+  int list_threads = 1;
+  int own_list_pages = 0, own_ghost_list_pages = 0;    // pages (threads) of each list
+  void fill_list(class NeighList *l, int pages, int nrows, bool all_copies);
+  void paged_list(class NeighList *&l, int &pages, bool ghost);
 
   int asym_request = DPDRotAsym::NONE;
   double asym_virial[DPDRotAsym::NASYM] = {0.0, 0.0, 0.0};

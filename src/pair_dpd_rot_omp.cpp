@@ -25,6 +25,7 @@ PairDPDRotOMP::PairDPDRotOMP(LAMMPS *lmp) : PairDPDRot(lmp), DPDRotThrOMP(lmp)
 void PairDPDRotOMP::compute(int eflag, int vflag)
 {
   if (!box_checked || domain->box_change) check_periodic_images();
+  list_threads = comm->nthreads;
   refresh_own_list();
   ev_init(eflag, vflag);
   const int nlocal = atom->nlocal;
