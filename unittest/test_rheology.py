@@ -6,7 +6,8 @@ import math
 
 import numpy as np
 
-from dpdrot import BlockStats, block_average, combine_replicas, read_csv
+from dpdrot import BlockStats, block_average, combine_replicas, parse_thermo, read_csv, run_deck
+from dpdrot.decks import suspension
 from dpdrot.params import ETA_S, KT, R_COLLOID
 from dpdrot.rheology import bicerano, cross_fit, normal_stress_differences, stress_mean
 from dpdrot.study import deck_cases, viscosity_run_length
@@ -269,3 +270,25 @@ def test_resting_normal_stress_differences_vanish(build, tmp_path):
         print(f"{name}: {values.mean():+.4f} +- {se:.4f} over {len(values)} builds (spread "
               f"{values.std(ddof=1):.4f}, own {own:.4f})")
         assert abs(values.mean()) < REST_SIGMAS * se, (name, values, se)
+
+
+# Mirroring a configuration through y = z (examples/common/mirror_yz.lmp) swaps p_yy and
+# p_zz and leaves p_xx: the paired test of a resting N2 relies on it. At run 0 the stress is
+# that of the configuration alone (the conservative virial and the kinetic part; the sweep
+# tallies no impulse before the first step): round-off apart, the same sums in another order.
+MIRROR_TOL = 1e-9
+
+
+def test_mirror_yz_swaps_the_normal_stresses(build, tmp_path):
+    stress = "compute p all pressure/rot thermo_temp\nthermo_style custom step c_p[1] c_p[2] c_p[3]\n" \
+             "thermo_modify format float %.17g\n"
+    deck = (suspension(L=8.0, phi=0.3) + f"include {REPO}/examples/common/integrator.lmp\n"
+            + stress + "run 0\n" + f"include {REPO}/examples/common/mirror_yz.lmp\nrun 0\n")
+    runs = parse_thermo(run_deck(deck, tmp_path, variables={"examples": REPO / "examples"}).stdout)
+    (before, after) = ([run[k][0] for k in ("c_p[1]", "c_p[2]", "c_p[3]")] for run in runs[-2:])
+    scale = max(abs(v) for v in before)
+    assert abs(after[0] - before[0]) < MIRROR_TOL * scale, (before, after)
+    assert abs(after[1] - before[2]) < MIRROR_TOL * scale and \
+        abs(after[2] - before[1]) < MIRROR_TOL * scale, (before, after)
+    # the configuration is not symmetric by itself: the swap is seen
+    assert abs(before[1] - before[2]) > 1e3 * MIRROR_TOL * scale, before

@@ -23,7 +23,10 @@ builder's random insertion depends on the cell); prism-of-ortho is the orthogona
 of the same r made a prism of zero tilt (-var triclinic yes): the same atoms, velocities
 and noise in the triclinic cell, so that its difference from ortho is free of the
 frozen-in structure of the build (a paired test of the triclinic path). The cases interleave the cells build by
-build, so that a study stopped at any point holds matched numbers of each."""
+build, so that a study stopped at any point holds matched numbers of each. mirror-of-ortho
+is the orthogonal build of the same r mirrored through y = z (examples/common/mirror_yz.lmp):
+paired with ortho, (N2_mirror + N2_ortho)/2 is the part of N2 that a mirror does not flip
+(a bias of the dynamics), (N2_ortho - N2_mirror)/2 the builds' frozen-in part."""
 
 import sys
 from collections import defaultdict
@@ -43,13 +46,20 @@ from dpdrot.study import run_cases, select_cases, study_dir  # noqa: E402
 CELLS = {"ortho": dict(box="ortho", tilt=0, triclinic="no"),
          "prism": dict(box="tilted", tilt=0, triclinic="no"),
          "prism-of-ortho": dict(box="ortho", tilt=0, triclinic="yes"),
-         "prism-extreme": dict(box="tilted", tilt=0.5, triclinic="no")}
+         "prism-extreme": dict(box="tilted", tilt=0.5, triclinic="no"),
+         "mirror-of-ortho": dict(box="ortho", tilt=0, triclinic="no", mirror_yz="yes")}
 # (phi, L, dt, cells, builds, time, equil), in the order they run
 SERIES = [(0.5, 10, 0.005, ("ortho", "prism-of-ortho", "prism"), 16, 300, 50),
           (0.3, 10, 0.005, ("ortho", "prism"), 8, 300, 50),
           (0.5, 10, 0.002, ("ortho", "prism"), 8, 300, 50),
           (0.5, 10, 0.005, ("prism-extreme",), 8, 300, 50),
-          (0.5, 20, 0.005, ("ortho", "prism"), 3, 300, 50)]
+          (0.5, 20, 0.005, ("ortho", "prism"), 3, 300, 50),
+          # whether the resting N2 of a series is its builds' (the mirror through y = z
+          # flips it) or a bias of the dynamics (it would not): the orthogonal builds
+          # mirrored, paired with them (doc/rheology.md, "Stresses at rest")
+          (0.5, 10, 0.005, ("mirror-of-ortho",), 16, 300, 50),
+          # the extreme tilt in the paper's box
+          (0.5, 20, 0.005, ("prism-extreme",), 3, 300, 50)]
 
 
 def tag(c):
@@ -131,6 +141,23 @@ def analyze(out: Path):
     for (phi, L, dt, cell), builds in sorted(by_series.items()):
         ortho = by_series.get((phi, L, dt, "ortho"))
         if cell == "ortho" or not ortho or len(ortho) < 2 or len(builds) < 2:
+            continue
+        if cell == "mirror-of-ortho":
+            # N2 = p_zz - p_yy: the builds' frozen-in part flips under the mirror, a bias of
+            # the dynamics does not: (mirror + ortho) / 2 is the bias, (ortho - mirror) / 2
+            # the configurations' part, paired by build
+            common = sorted(set(builds) & set(ortho))
+            if len(common) < 2:
+                continue
+            m = np.array([builds[r][0]["N2"].mean for r in common])
+            o = np.array([ortho[r][0]["N2"].mean for r in common])
+            own = np.sqrt(np.mean([builds[r][0]["N2"].sem ** 2 + ortho[r][0]["N2"].sem ** 2
+                                   for r in common]) / len(common)) / 2
+            (bias, bias_se), (part, part_se) = mean_sem((m + o) / 2), mean_sem((o - m) / 2)
+            bias_se, part_se = max(bias_se, own), max(part_se, own)
+            print(f"  phi {phi} L {L} dt {dt} mirror-of-ortho, paired n {len(common)}: N2 of the "
+                  f"dynamics (m + o)/2 {bias:+.3f} +- {bias_se:.3f} ({bias / bias_se:+.1f} SE), "
+                  f"of the builds (o - m)/2 {part:+.3f} +- {part_se:.3f} ({part / part_se:+.1f} SE)")
             continue
         line = f"  phi {phi} L {L} dt {dt} {cell} - ortho:"
         for q in QUANTITIES:
