@@ -11,6 +11,10 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
+# OpenMP threads of the tests' runs sleep instead of spinning while they wait: the tests run
+# side by side on two cores, where a spinning thread keeps its partner's work off the core
+# (a two-thread run measured 15 x slower beside one busy process); speed is the benches'.
+os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 
 from dpdrot import Build, parse_thermo, run_deck  # noqa: E402
 from dpdrot.decks import MIXTURE_PAIRS, PROVISIONAL, mixture  # noqa: E402
