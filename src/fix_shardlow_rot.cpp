@@ -30,6 +30,7 @@
 
 #include "dpdrot_box.h"
 #include "dpdrot_rows.h"
+#include "dpdrot_threads.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -46,9 +47,6 @@
 
 #include <algorithm>
 #include <cmath>
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
 #include <cstring>
 #include <utility>
 
@@ -522,19 +520,9 @@ template <bool GHOSTS, bool TRICLINIC> void FixShardlowRot::collect_pairs()
   // candidates of a serial scan, in its order
   if (static_cast<int>(thread_candidates.size()) < nthreads) thread_candidates.resize(nthreads);
   std::vector<size_t> offset(nthreads + 1, 0);
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
-#endif
-  {
-#if defined(_OPENMP)
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-#else
-    const int t = 0, nt = 1;
-#endif
+  DPDRot::in_stretches(nthreads, ntotal, [&](int t, int nt, int first, int last) {
     std::vector<DPDRot::SweepCandidate> &out = nt == 1 ? candidates : thread_candidates[t];
     out.clear();
-    const int first = static_cast<int>(static_cast<int64_t>(ntotal) * t / nt);
-    const int last = static_cast<int>(static_cast<int64_t>(ntotal) * (t + 1) / nt);
     for (int ii = first; ii < last; ii++) {
       const int i0 = list->ilist[ii];
       if (!(mask[i0] & groupbit)) continue;
@@ -571,7 +559,7 @@ template <bool GHOSTS, bool TRICLINIC> void FixShardlowRot::collect_pairs()
       }
       std::copy(out.begin(), out.end(), candidates.begin() + offset[t]);
     }
-  }
+  });
 }
 
 /* zero what this step's virial tallies besides the global virial (v_init zeroes that):

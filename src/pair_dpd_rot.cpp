@@ -13,6 +13,7 @@
 
 #include "dpdrot_box.h"
 #include "dpdrot_pair_io.h"
+#include "dpdrot_threads.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -28,9 +29,6 @@
 
 #include <algorithm>
 #include <cmath>
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -387,19 +385,9 @@ void PairDPDRot::fill_list(NeighList *l, int pages, int nrows, bool all_copies)
   const double *const x = flat_rows(atom->x);
   l->grow(nlocal, nlocal + atom->nghost);
   const int nthreads = std::max(1, std::min(list_threads, pages));
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
-#endif
-  {
-#if defined(_OPENMP)
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-#else
-    const int t = 0, nt = 1;
-#endif
+  DPDRot::in_stretches(nthreads, nrows, [&](int t, int, int first, int last) {
     MyPage<int> *const page = l->ipage + t;
     page->reset();
-    const int first = static_cast<int>(static_cast<int64_t>(nrows) * t / nt);
-    const int last = static_cast<int>(static_cast<int64_t>(nrows) * (t + 1) / nt);
     for (int i = first; i < last; i++) {
       int *const out = page->vget();
       const int n = all_copies
@@ -415,7 +403,7 @@ void PairDPDRot::fill_list(NeighList *l, int pages, int nrows, bool all_copies)
       if (page->status())
         error->one(FLERR, "Pair dpd/rot: neighbor list overflow, boost neigh_modify one");
     }
-  }
+  });
   l->inum = std::min(nrows, nlocal);
   l->gnum = nrows - l->inum;
 }
