@@ -3,8 +3,10 @@
 ------------------------------------------------------------------------- */
 
 #include "dpdrot_sweep_list.h"
+#include "dpdrot_threads.h"
 
 #include <algorithm>
+#include <utility>
 
 using namespace DPDRot;
 
@@ -32,21 +34,41 @@ int SweepList::build(std::vector<SweepCandidate> &candidates, int64_t tag_range,
   const size_t npairs = candidates.size();
   const size_t nbuckets = static_cast<size_t>(nphases) * ncells;
   sorted.resize(npairs);
-  // stable; leaves begin[r] the first place of key r (range + 2 entries: counted two
-  // places up, each key's fill advances its start to the next key's)
+  // stable, on nthreads threads: each counts its stretch of the input, the places follow
+  // key by key and within a key thread by thread (the input's order), each scatters its
+  // stretch; leaves begin[r] the first place of key r (range + 1 entries)
+  const int n = static_cast<int>(npairs);
   auto counting_sort = [&](const std::vector<SweepCandidate> &in, std::vector<SweepCandidate> &out,
                            size_t range, std::vector<int> &begin, auto key) {
-    begin.assign(range + 2, 0);
-    for (const SweepCandidate &c : in) begin[key(c) + 2]++;
-    for (size_t r = 2; r <= range + 1; r++) begin[r] += begin[r - 1];
-    for (const SweepCandidate &c : in) out[begin[key(c) + 1]++] = c;
+    begin.resize(range + 1);
+    in_stretches(nthreads, n, [&](int t, int nt, int first, int last) {
+#if defined(_OPENMP)
+#pragma omp single
+#endif
+      slots.assign(static_cast<size_t>(nt) * range, 0);
+      int *const place = slots.data() + static_cast<size_t>(t) * range;
+      for (int k = first; k < last; k++) place[key(in[k])]++;
+#if defined(_OPENMP)
+#pragma omp barrier
+#pragma omp single
+#endif
+      {
+        int next = 0;
+        for (size_t r = 0; r < range; r++) {
+          begin[r] = next;
+          for (int u = 0; u < nt; u++) next += std::exchange(slots[u * range + r], next);
+        }
+        begin[range] = next;
+      }
+      for (int k = first; k < last; k++) out[place[key(in[k])]++] = in[k];
+    });
   };
   // Dense tags (a range of at most two per pair): two counting sorts (by the second tag,
   // then the first); else a comparison sort. Then by bucket, keeping the tag order.
   if (tag_range <= 2 * static_cast<int64_t>(npairs)) {
-    counting_sort(candidates, sorted, tag_range, slots,
+    counting_sort(candidates, sorted, tag_range, tag_begin,
                   [](const SweepCandidate &c) { return c.tag_j; });
-    counting_sort(sorted, candidates, tag_range, slots,
+    counting_sort(sorted, candidates, tag_range, tag_begin,
                   [](const SweepCandidate &c) { return c.tag_i; });
   } else {
     std::sort(candidates.begin(), candidates.end(),

@@ -90,7 +90,8 @@ class SweepList {
 
  private:
   std::vector<SweepCandidate> sorted;        // build's buffer (kept: no allocation per build)
-  std::vector<int> slots, bucket_begin;      // its counting sorts
+  // its counting sorts: each thread's places per key, the first place of each key
+  std::vector<int> slots, tag_begin, bucket_begin;
   void resize(int n);
 };
 
