@@ -385,6 +385,9 @@ void PairDPDRot::fill_list(NeighList *l, int pages, int nrows, bool all_copies)
   const double *const x = flat_rows(atom->x);
   l->grow(nlocal, nlocal + atom->nghost);
   const int nthreads = std::max(1, std::min(list_threads, pages));
+  // a row that overflows stops its thread; the error is raised after the threads (an
+  // error inside an OpenMP region would abort instead of reporting)
+  int too_many = nrows, page_full = nrows;
   DPDRot::in_stretches(nthreads, nrows, [&](int t, int, int first, int last) {
     MyPage<int> *const page = l->ipage + t;
     page->reset();
@@ -393,17 +396,31 @@ void PairDPDRot::fill_list(NeighList *l, int pages, int nrows, bool all_copies)
       const int n = all_copies
           ? cells.neighbors<true>(i, x, atom->type, atom->tag, nlocal, out, l->oneatom)
           : cells.neighbors<false>(i, x, atom->type, atom->tag, nlocal, out, l->oneatom);
-      if (n < 0)
-        error->one(FLERR, "Pair dpd/rot: more than {} neighbors of atom {}: boost neigh_modify one",
-                   l->oneatom, atom->tag[i]);
+      if (n < 0) {
+#if defined(_OPENMP)
+#pragma omp critical(dpdrot_list_overflow)
+#endif
+        too_many = std::min(too_many, i);
+        break;
+      }
       l->ilist[i] = i;
       l->numneigh[i] = n;
       l->firstneigh[i] = out;
       page->vgot(n);
-      if (page->status())
-        error->one(FLERR, "Pair dpd/rot: neighbor list overflow, boost neigh_modify one");
+      if (page->status()) {
+#if defined(_OPENMP)
+#pragma omp critical(dpdrot_list_overflow)
+#endif
+        page_full = std::min(page_full, i);
+        break;
+      }
     }
   });
+  if (too_many < nrows)
+    error->one(FLERR, "Pair dpd/rot: more than {} neighbors of atom {}: boost neigh_modify one",
+               l->oneatom, atom->tag[too_many]);
+  if (page_full < nrows)
+    error->one(FLERR, "Pair dpd/rot: neighbor list overflow, boost neigh_modify one");
   l->inum = std::min(nrows, nlocal);
   l->gnum = nrows - l->inum;
 }

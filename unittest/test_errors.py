@@ -58,6 +58,10 @@ CASES = [
      "Illegal pair_style dpd/rot neigh command: missing argument"),
     ("rot_own_list_overflow", SPHERE + ROT + ROT_COEFF + "neigh_modify one 2\n",
      "boost neigh_modify one"),
+    # the threaded list: the overflow is reported after the threads, not an abort
+    ("rot_omp_own_list_overflow", "package omp 2\n" + SPHERE
+     + "pair_style dpd/rot/omp 1.0 1.0 1\n" + ROT_COEFF + "neigh_modify one 2\n",
+     "boost neigh_modify one"),
     ("rot_style_noise_missing", SPHERE + "pair_style dpd/rot 1.0 1.0 1 noise\n" + ROT_COEFF,
      "missing argument"),
     ("rot_coeff_missing_args", SPHERE + ROT + "pair_coeff * * 25 4.5 4.5\n",
