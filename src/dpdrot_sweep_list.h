@@ -78,6 +78,7 @@ class SweepList {
 
   int npairs() const { return static_cast<int>(i.size()); }
   int nphases() const { return static_cast<int>(phase_begin.size()) - 1; }
+  int nitems() const { return static_cast<int>(item_begin.size()) - 1; }
 
   // The list of one build from its candidates (reordered in place; tags in [0,
   // tag_range)) over nphases * ncells buckets and the atoms' copies, its items' pairs

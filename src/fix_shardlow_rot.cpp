@@ -638,8 +638,8 @@ template <bool GHOSTS, bool VREMAP, bool VIRIAL> void FixShardlowRot::sweep_phas
   if (static_cast<int>(scratch.size()) < nthreads) scratch.resize(nthreads);
   auto sweep_item = [&](int w, int thread) {
     Scratch &s = scratch[thread];
-    double *const part = VIRIAL ? item_virial.data() +
-        static_cast<size_t>(item_virial_row) * (w - sweep.phase_begin[0]) : nullptr;
+    double *const part =
+        VIRIAL ? item_virial.data() + static_cast<size_t>(item_virial_row) * w : nullptr;
     // this item's targets of A: its own global and type sums, the shared per-atom rows
     DPDRotAsym::Tally tally = asym;
     if (VIRIAL && tally.global) tally.global = part + 6;
@@ -653,8 +653,7 @@ template <bool GHOSTS, bool VREMAP, bool VIRIAL> void FixShardlowRot::sweep_phas
   if (VIRIAL) {
     item_virial_row = 6 + DPDRotAsym::NASYM +
         (asym.by_type ? static_cast<int>(DPDRotAsym::type_table_size(atom->ntypes)) : 0);
-    item_virial.assign(static_cast<size_t>(item_virial_row) * (sweep.phase_begin[ncolours] -
-                                                                 sweep.phase_begin[0]), 0.0);
+    item_virial.assign(static_cast<size_t>(item_virial_row) * sweep.nitems(), 0.0);
   }
   for (int colour = 0; colour < ncolours; colour++) {
     if (exchange_before[colour]) exchange([&] { comm->forward_comm(this); });
@@ -670,7 +669,7 @@ template <bool GHOSTS, bool VREMAP, bool VIRIAL> void FixShardlowRot::sweep_phas
       for (int w = first; w < last; w++) sweep_item(w, 0);
     if (exchange_before[colour + 1]) exchange([&] { comm->reverse_comm(this, 6); });
   }
-  if (VIRIAL) virial_reduce(sweep.phase_begin[ncolours] - sweep.phase_begin[0]);
+  if (VIRIAL) virial_reduce(sweep.nitems());
 }
 
 /* the items' shares of the step's virial, summed in item order */
