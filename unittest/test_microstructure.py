@@ -66,6 +66,13 @@ def test_fig05_compressional_accumulation_grows_with_pe(build, tmp_path):
                                 high["g_ext_se"] / high["g_ext"])
     assert ratio - 1 > COMPRESSIONAL_SIGMAS * ratio_se, out
     assert abs(high["T_sol"] - 1) < SHEAR_HEATING_MAX, out
+    # the density waves: at the lowest Pe the gradient and neutral directions agree (the
+    # y - z asymmetry is of order Pe; measured +0.9 SE), two-sided
+    layers = rows_by(check_csv(tmp_path / "fig05_layers.csv",
+                               ["Pe", "L", "replicas", "n", "spacing_over_2R", "S_y", "S_y_se",
+                                "S_z", "S_z_se"], 2), "Pe")
+    low = layers[(pes[0],)]
+    assert abs(low["S_y"] - low["S_z"]) < ISOTROPY_SIGMAS * np.hypot(low["S_y_se"], low["S_z_se"]), out
 
 
 def test_fig06_strings_form_from_the_disordered_start(build, tmp_path):

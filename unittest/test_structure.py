@@ -12,12 +12,23 @@ from dpdrot import (chunk_profile, lees_edwards_banding, read_dump_cells, shear_
                     velocity_profile)
 from dpdrot.params import R_COLLOID as R
 from dpdrot.structure import (Cell, bond_order, bond_order_random, contact_angles,
-                              find_strings, hexatic_order, pair_vectors,
+                              find_strings, hexatic_order, layer_structure,
+                              local_crystallinity, pair_vectors,
                               plane_pair_distribution, sector_pair_density,
                               shell_moment)
 
 FCC_Q6 = 0.5745      # Steinhardt, Nelson & Ronchetti, PRB 28 (1983) 784
 FCC_Q6_TOL = 1e-4    # the value's quoted digits
+# local crystallinity (ten Wolde et al.): an fcc crystal jittered by 3 % of its cell (a
+# Lindemann ratio of 7 %) is solid throughout (measured 1.0; 0.986 at 5 %, 0.006 at 10 %,
+# molten); Poisson points have none (measured 0 in 500); half crystal, half Poisson points:
+# the crystal half solid but for its faces (0.90 measured; at least 0.8), the random half
+# not (at most 2 %), one crystallite, while the global Q6 / random stays far above 1
+JITTERED_SOLID_MIN, RANDOM_SOLID_MAX, HALF_SOLID_MIN = 0.98, 0.02, 0.8
+# density waves: random positions have S(k) exponentially distributed with mean 1, so 400
+# frames' mean has SE 0.05 at each n (4 SE over the 8 n's); five layers of 500 points
+# jittered by 0.05 of their spacing: S = N exp(-(2 pi 0.05)^2) = 453 at n = 5, within 5 %
+LAYER_SIGMAS, LAYER_REL_TOL = 4, 0.05
 # statistical checks on synthetic data with known answers: 3 SE for one comparison (0.3 %
 # false alarms), 4 SE where a test makes many at once (sectors and planes, a profile's
 # bins), 5 SE for the plotted profile's 24 bins with a correlated mode; chi-squared at its
@@ -117,6 +128,42 @@ def test_q6_of_random_points_is_the_independent_bond_value():
     assert np.std(scaled, ddof=1) == pytest.approx(np.mean(spread), rel=Q6_SPREAD_REL_TOL)
     assert bond_order_random(1000)[0] == pytest.approx(0.981 / np.sqrt(1000),
                                                        rel=Q6_RANDOM_MEAN_REL_TOL)
+
+
+def test_local_crystallinity_finds_a_crystallite_among_disorder():
+    rng = np.random.default_rng(3)
+    a = 2.0
+    x = fcc(6, a) + 0.03 * a * rng.normal(size=(864, 3))
+    for box in ([6 * a] * 3, Cell((6 * a,) * 3, tilt=(a, 0.0, 0.0))):
+        whole = local_crystallinity(x, box, 0.85 * a)
+        assert whole.solid_fraction >= JITTERED_SOLID_MIN and whole.crystallites == 1
+        assert whole.largest_fraction >= JITTERED_SOLID_MIN
+    poisson = local_crystallinity(rng.uniform(0, 6 * a, size=(864, 3)), [6 * a] * 3, 0.85 * a)
+    assert poisson.solid_fraction <= RANDOM_SOLID_MAX and poisson.crystallites == 0
+    right = x[:, 0] >= 3 * a
+    x[right] = rng.uniform(0, 6 * a, size=(right.sum(), 3)) * [0.5, 1, 1] + [3 * a, 0, 0]
+    half = local_crystallinity(x, [6 * a] * 3, 0.85 * a)
+    assert half.solid[~right].mean() >= HALF_SOLID_MIN
+    assert half.solid[right].mean() <= RANDOM_SOLID_MAX
+    assert half.crystallites == 1 and half.largest == half.solid.sum()
+
+
+def test_layer_structure_of_random_points_and_of_layers_in_a_sheared_cell():
+    rng = np.random.default_rng(5)
+    x = rng.uniform(0, 10, size=(400, 100, 3))
+    for axis in (1, 2):
+        s = layer_structure(x, [10.0] * 3, axis, 8)
+        assert np.all(np.abs(s.mean(axis=0) - 1) < LAYER_SIGMAS * s.std(axis=0, ddof=1) / 20)
+    # five layers normal to y, spacing 2, in a cell tilted along the flow: still lattice
+    # planes, so the wave at n = 5 sees them and z sees none
+    x = rng.uniform(0, 10, size=(20, 500, 3))
+    x[:, :, 1] = (2.0 * rng.integers(0, 5, size=(20, 500)) + 0.1 * rng.normal(size=(20, 500))) % 10
+    cell = Cell((10.0,) * 3, tilt=(3.0, 0.0, 0.0))
+    s_y, s_z = layer_structure(x, cell, 1, 8).mean(axis=0), layer_structure(x, cell, 2, 8).mean(axis=0)
+    assert s_y[4] == pytest.approx(500 * np.exp(-(2 * np.pi * 0.05) ** 2), rel=LAYER_REL_TOL)
+    assert np.argmax(s_y) == 4 and s_z.max() < 3
+    with pytest.raises(ValueError, match="not periodic"):
+        layer_structure(x, cell, 0, 8)
 
 
 def test_contact_pairs_of_random_points_are_isotropic():

@@ -9,7 +9,11 @@ first-shell numbers) and prints, per Pe:
     deplete along the extensional one, 45 degrees);
   - g over the flow plane's compressional (90-180 degrees) and extensional (0-90) quadrants
     of the first shell and their ratio;
-  - the solvent and colloid temperatures (peculiar, temp/deform).
+  - the solvent and colloid temperatures (peculiar, temp/deform);
+  - layering along the gradient: the colloids' density-wave structure factor S(k_n) along
+    y and along the neutral z at the n where their mean peaks (structure.layer_structure;
+    1 for random positions, of order N for layers), and the layer spacing L / n
+    (fig05_layers.csv): a layering of the flow is S_y far above S_z at the same n.
 Errors: each run's mean of the per-frame values has the error of its integrated
 autocorrelation time (stats.correlated_mean; "independent samples" says how many the run
 holds); a Pe with three or more replicas (independent builds) takes the larger of the
@@ -30,7 +34,8 @@ from dpdrot import (combine_replicas, correlated_mean, ratio_error, read_ave_tim
                     read_dump_cells, read_dump_frames)
 from dpdrot.figure import Figure, arguments  # noqa: E402
 from dpdrot.params import R_COLLOID  # noqa: E402
-from dpdrot.structure import contact_angles, plane_pair_distribution, sector_pair_density  # noqa: E402
+from dpdrot.structure import (contact_angles, layer_structure, plane_pair_distribution,  # noqa: E402
+                              sector_pair_density)
 
 PLANES = ("xy", "xz", "yz")
 PLANE_NAMES = {"xy": "flow (x,y)", "xz": "shear (x,z)", "yz": "neutral (y,z)"}
@@ -40,6 +45,7 @@ SHELL = (1.8, 2.5)
 CONTACT = (1.8, 2.1)   # the contact peak alone (the soft wall lets pairs reach 1.8 R)
 WINDOW = 3.0           # half-width of the images in diameters (a 6 x 6 window)
 NBINS = 24
+LAYER_MIN_SPACING = 1.0   # shortest density wave examined, in R (layers touch at about 1.6 R)
 
 
 def case_path(run, tag, kind, suffix):
@@ -79,21 +85,36 @@ def replica_numbers(frames, boxes):
     return out
 
 
+def layering(runs, L):
+    """runs: one (frames, boxes) per replica. The density waves along y (gradient) and z
+    (neutral) at the n where their pooled mean peaks (the same n for both, so that the
+    choice favours neither): (n, spacing in 2R, S_y, S_z) with S per run from
+    correlated_mean and combined over replicas."""
+    n_max = int(L / (LAYER_MIN_SPACING * R_COLLOID))
+    per_run = [(layer_structure(f, b, 1, n_max), layer_structure(f, b, 2, n_max)) for f, b in runs]
+    mean = np.mean([sy.mean(axis=0) + sz.mean(axis=0) for sy, sz in per_run], axis=0)
+    n = int(np.argmax(mean)) + 1
+    sy = combine_replicas([correlated_mean(a[:, n - 1]) for a, _ in per_run])
+    sz = combine_replicas([correlated_mean(b[:, n - 1]) for _, b in per_run])
+    return n, L / n / (2 * R_COLLOID), sy, sz
+
+
 def main(run_dir=".", mode="quick"):
     run = Path(run_dir)
     cases = read_cases(run)
     fig = Figure(run, "fig05", "Figure 5: pair distributions in the flow, shear and neutral "
                  "planes under shear (first-shell anisotropy against the paper's claims)")
     axes = fig.axes(ncols=3, nrows=len(cases), figsize=(9.5, 3.1 * len(cases)), squeeze=False)
-    image_rows, shell_rows = [], []
+    image_rows, shell_rows, layer_rows = [], [], []
     for row, c in zip(axes, cases):
-        frames, boxes, per_run, t_sol, t_col = [], [], [], [], []
+        frames, boxes, per_run, t_sol, t_col, runs = [], [], [], [], [], []
         for tag in c["tags"]:
             f = read_dump_frames(case_path(run, tag, "colloids", ".dump"), ["x", "y", "z"])
             b = read_dump_cells(case_path(run, tag, "colloids", ".dump"))
             frames += list(f)
             boxes += b
             per_run.append(replica_numbers(f, b))
+            runs.append((f, b))
             names, temps = read_ave_time(case_path(run, tag, "temps", ".dat"))
             t_sol.append(correlated_mean(temps[:, names.index("c_tsol")]))
             t_col.append(correlated_mean(temps[:, names.index("c_tcol")]))
@@ -102,6 +123,9 @@ def main(run_dir=".", mode="quick"):
                                       n["g_ext"].mean, n["g_ext"].sem)
         c.update(n, ratio=(ratio, ratio_se))
         t_sol, t_col = combine_replicas(t_sol), combine_replicas(t_col)
+        c["layers"] = n_wave, spacing, s_y, s_z = layering(runs, c["L"])
+        layer_rows.append((c["Pe"], c["L"], len(runs), n_wave, spacing, s_y.mean, s_y.sem,
+                           s_z.mean, s_z.sem))
         fig.say(f"Pe = {c['Pe']:g} (gdot {c['gdot']:.4g}, phi {np.mean(c['phi']):.3f}, L"
                 f" {c['L']:g}, {len(c['tags'])} replicas, {len(frames)} frames): T_sol {t_sol},"
                 f" T_col {t_col}")
@@ -114,6 +138,9 @@ def main(run_dir=".", mode="quick"):
                     f" ({v.mean / v.sem:+.1f} SE)")
         fig.say(f"  flow-plane first shell: g compressional {n['g_comp']}, extensional"
                 f" {n['g_ext']}, ratio {ratio:.3f} +- {ratio_se:.3f}")
+        fig.say(f"  density waves at n = {n_wave} (spacing {spacing:.2f} x 2R, L {c['L']:g}):"
+                f" S along y (gradient) {s_y}, along z (neutral) {s_z}; y - z"
+                f" {(s_y.mean - s_z.mean) / np.hypot(s_y.sem, s_z.sem):+.1f} SE")
         for plane in PLANES:
             v = n[f"sin2_{plane}"]
             shell_rows.append((c["Pe"], plane, v.mean, v.sem,
@@ -139,6 +166,9 @@ def main(run_dir=".", mode="quick"):
     fig.table("shell", ["Pe", "plane", "sin2", "sin2_se", "g_comp", "g_comp_se", "g_ext",
                         "g_ext_se", "T_sol", "T_col"], shell_rows,
               fmt=["g", "s", ".5f", ".5f", ".4f", ".4f", ".4f", ".4f", ".4f", ".4f"])
+    fig.table("layers", ["Pe", "L", "replicas", "n", "spacing_over_2R", "S_y", "S_y_se", "S_z",
+                         "S_z_se"], layer_rows,
+              fmt=["g", "g", "d", "d", ".3f", ".3f", ".3f", ".3f", ".3f"])
     fig.save(["Pe", "plane", "d1_over_2R", "d2_over_2R", "g"], image_rows,
              fmt=["g", "s", ".4f", ".4f", ".4f"])
     return cases

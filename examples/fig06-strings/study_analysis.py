@@ -16,7 +16,10 @@ Writes into out_dir:
   dense_states.csv  per (series, phi, Pe, L): starts ordered, the mean end string fraction
                     (SE from the starts' spread), and per (series, phi, L) the melting Pe;
   fig06_L20.png     string fraction against strain, a panel per Pe at phi 0.64;
-  fig06_melting.png end string fraction against Pe with the isotropic reference.
+  fig06_melting.png end string fraction against Pe with the isotropic reference;
+  fig06_crystallites.png/.csv  the local solid-like fraction (ten Wolde's q6 connections,
+                    dpdrot.structure.local_crystallinity), the global Q6 / random and the
+                    string fraction against phi at Pe 1 and 25, L = 20.
 
 The isotropic reference of a (phi, L): the string fractions along x, y and z of the first
 frame of every distinct start (the same start k is the same build at every Pe and series),
@@ -47,11 +50,12 @@ from dpdrot import (cautious_mean, lees_edwards_banding, mean_sem, read_ave_chun
 from dpdrot.figure import plt, write_csv  # noqa: E402  (Agg)
 from dpdrot.params import R_COLLOID  # noqa: E402
 from dpdrot.readers import kept_outputs  # noqa: E402
-from dpdrot.structure import find_strings  # noqa: E402
+from dpdrot.structure import BOND_CUT, find_strings, local_crystallinity  # noqa: E402
 from dpdrot.study import study_dir  # noqa: E402
 from study import STATES  # noqa: E402
 
 BLOCK = 50.0          # time units per velocity-profile block (in.fig06)
+LOCAL_FRAMES = 12     # frames of the last third read for the local crystallinity
 COLOURS = {("rot", 20): "Blues", ("rot", 10): "Oranges", ("std", 20): "Greens",
            ("std", 10): "Purples"}
 NAN = float("nan")
@@ -113,6 +117,12 @@ def analyse(folder):
     last = slice(2 * len(frames) // 3, None)
     c["f"], c["q6"], c["psi6"] = (stats(order[last, k]) for k in (0, 3, 1))
     c["first"] = order[0]
+    # local crystallites (ten Wolde's solid-like colloids), the last third and the start
+    picks = np.unique(np.linspace(2 * len(frames) // 3, len(frames) - 1, LOCAL_FRAMES).astype(int))
+    local = [local_crystallinity(frames[k], boxes[k], BOND_CUT * R_COLLOID) for k in picks]
+    c["solid"] = mean_sem([q.solid_fraction for q in local])
+    c["largest"] = float(np.mean([q.largest_fraction for q in local]))
+    c["first_solid"] = local_crystallinity(frames[0], boxes[0], BOND_CUT * R_COLLOID).solid_fraction
     # the start's isotropic samples (untilted at step 0: every axis projects periodically)
     c["start_key"] = frames[0].round(4).tobytes()
     c["start_axes"] = [find_strings(frames[0], boxes[0], axis=a).fraction for a in range(3)]
@@ -236,6 +246,52 @@ def melting_figure(out, cases, states, ref):
     plt.close(fig)
 
 
+CRYSTALLITE_PE = (1.0, 25.0)
+
+
+def crystallite_figure(out, cases, states):
+    """Issue 38 item 3, "local crystallites above phi 0.5, long-range order only near
+    0.64": the local solid-like fraction, the global Q6 / random and the string fraction
+    against phi at Pe 1 and 25 in the paper's box (rot, L = 20). Returns the rows."""
+    pick = [s for s in states if s["series"] == "rot" and s["L"] == 20 and s["Pe"] in CRYSTALLITE_PE]
+    if not pick:
+        return []
+    # (state key, its SE, a case's value, the starts' value, title)
+    panels = (("solid", "solid_se", lambda c: c["solid"][0], "first_solid",
+               "solid-like colloids (local q6)"),
+              ("q6", "q6_se", lambda c: c["q6"][0], None, "global Q6 / random"),
+              ("f", "se", lambda c: c["f"][0], "first", "fraction in x-strings"))
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.6))
+    for ax, (key, se_key, of_case, start_key, title) in zip(axes, panels):
+        for k, Pe in enumerate(CRYSTALLITE_PE):
+            ss = sorted((s for s in pick if s["Pe"] == Pe), key=lambda s: s["phi"])
+            if not ss:
+                continue
+            cs = [c for c in cases if c["series"] == "rot" and c["L"] == 20 and c["Pe"] == Pe]
+            ax.plot([c["phi"] for c in cs], [of_case(c) for c in cs], ".", color=f"C{k}",
+                    alpha=0.4)
+            ax.errorbar([s["phi"] for s in ss], [s[key] for s in ss],
+                        yerr=[s[se_key] if np.isfinite(s[se_key]) else 0.0 for s in ss],
+                        fmt="o-", color=f"C{k}", capsize=3, label=f"Pe {Pe:g}")
+        if start_key:
+            ss = sorted({s["phi"]: s for s in pick}.values(), key=lambda s: s["phi"])
+            ax.plot([s["phi"] for s in ss], [s[start_key] for s in ss], ":", color="0.4",
+                    marker="x", label="the starts (first frames)")
+        ax.set_xlabel("phi")
+        ax.set_title(title, fontsize=9)
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=8,
+               frameon=False)
+    fig.suptitle("Local crystallites and long-range order, rot, L = 20, from disordered starts: "
+                 + regime([c for c in cases if c["L"] == 20 and c["Pe"] in CRYSTALLITE_PE])
+                 + "\nsmall dots: single starts; error bars: the starts' spread", fontsize=9)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    fig.savefig(out / "fig06_crystallites.png", dpi=120)
+    plt.close(fig)
+    return [(s["Pe"], s["phi"], s["n"], s["solid"], s["solid_se"], s["largest"], s["first_solid"],
+             s["q6"], s["q6_se"], s["f"], s["se"], s["first"], s["ordered"])
+            for s in sorted(pick, key=lambda s: (s["Pe"], s["phi"]))]
+
+
 def main(study=None, out_dir=None):
     study = Path(study or study_dir("fig06-study"))
     out = Path(out_dir or study)
@@ -260,13 +316,15 @@ def main(study=None, out_dir=None):
                           if v[5])
         case_rows.append((c["series"], c["phi"], c["Pe"], c["L"], c["start"], c["time"],
                           c["strain"][-1], *c["f"], *c["q6"], *c["psi6"], *c["first"][[0, 3, 1]],
+                          *c["solid"], c["largest"], c["first_solid"],
                           "yes" if c["ordered"] else "no", c["onset"] if c["ordered"] else NAN,
                           stretch, *(v for sp in ("sol", "col") for v in prof[sp][:5]),
                           notes or "-"))
         order_rows += [(c["folder"], s, o[0], o[1], o[3]) for s, o in zip(c["strain"], c["order"])]
         print(f"  {c['folder']:26s} strain {c['strain'][-1]:5.1f}: fraction {c['first'][0]:.2f}"
               f" -> {c['f'][0]:.3f} +- {c['f'][1]:.3f}, Q6/rnd {c['first'][3]:.2f} ->"
-              f" {c['q6'][0]:.2f} +- {c['q6'][1]:.2f}, psi6 {c['psi6'][0]:.2f};"
+              f" {c['q6'][0]:.2f} +- {c['q6'][1]:.2f}, psi6 {c['psi6'][0]:.2f}, solid-like"
+              f" {c['first_solid']:.3f} -> {c['solid'][0]:.3f} (largest {c['largest']:.3f});"
               f" {'ordered from strain %.1f' % c['onset'] if c['ordered'] else 'not ordered'};"
               + "".join(f" {sp} p {v[0]:.2g} band/core {v[1]:.2f} +- {v[2]:.2f} ({v[3]} blocks"
                         + (f", {v[5]})" if v[5] else ")") if v[4] else f" {sp}: {v[5]}"
@@ -274,12 +332,14 @@ def main(study=None, out_dir=None):
     write_csv(out / "dense_cases.csv",
               ["series", "phi", "Pe", "L", "start", "time", "strain", "fraction", "fraction_se",
                "q6_ratio", "q6_ratio_se", "psi6", "psi6_se", "first_fraction", "first_q6_ratio",
-               "first_psi6", "ordered", "ordering_strain", "profile_from_strain",
+               "first_psi6", "solid_fraction", "solid_fraction_se", "largest_crystallite",
+               "first_solid_fraction", "ordered", "ordering_strain", "profile_from_strain",
                "sol_p_linear", "sol_band_core", "sol_band_core_se", "sol_blocks", "sol_modes",
                "col_p_linear", "col_band_core", "col_band_core_se", "col_blocks", "col_modes",
                "note"], case_rows,
               ["s", "g", "g", "d", "d", "g", ".2f", ".4f", ".4f", ".3f", ".3f", ".4f", ".4f",
-               ".4f", ".3f", ".4f", "s", ".2f", ".2f"] + [".3g", ".3f", ".3f", "d", "d"] * 2
+               ".4f", ".3f", ".4f", ".4f", ".4f", ".4f", ".4f", "s", ".2f", ".2f"]
+              + [".3g", ".3f", ".3f", "d", "d"] * 2
               + ["s"])
     write_csv(out / "dense_order.csv", ["tag", "strain", "fraction", "psi6", "q6_ratio"],
               order_rows, ["s", ".3f", ".4f", ".4f", ".3f"])
@@ -299,6 +359,11 @@ def main(study=None, out_dir=None):
                            se_within=float(np.sqrt(sum(c["f"][1] ** 2 for c in cs)) / len(cs)),
                            first=float(np.mean([c["first"][0] for c in cs])),
                            q6=float(np.mean([c["q6"][0] for c in cs])),
+                           q6_se=float(mean_sem([c["q6"][0] for c in cs])[1]) if len(cs) >= 2 else NAN,
+                           solid=float(np.mean([c["solid"][0] for c in cs])),
+                           solid_se=float(mean_sem([c["solid"][0] for c in cs])[1]) if len(cs) >= 2 else NAN,
+                           largest=float(np.mean([c["largest"] for c in cs])),
+                           first_solid=float(np.mean([c["first_solid"] for c in cs])),
                            onset=", ".join(f"{c['onset']:.1f}" for c in cs if c["ordered"]) or "-",
                            # the starts' stretches pooled: independent blocks of one state
                            prof={sp: band_test(cs[0]["blocks"][sp][0],
@@ -333,22 +398,40 @@ def main(study=None, out_dir=None):
     write_csv(out / "dense_states.csv",
               ["series", "phi", "Pe", "L", "starts", "planned", "ordered", "fraction_ordered",
                "fraction", "fraction_se_starts", "fraction_se_within", "first_fraction",
-               "q6_ratio", "ordering_strains", "sol_p_linear", "sol_band_core",
-               "sol_band_core_se", "sol_blocks", "sol_modes", "col_p_linear", "col_band_core",
+               "q6_ratio", "q6_ratio_se", "solid_fraction", "solid_fraction_se",
+               "largest_crystallite", "first_solid_fraction", "ordering_strains",
+               "sol_p_linear", "sol_band_core", "sol_band_core_se", "sol_blocks", "sol_modes", "col_p_linear", "col_band_core",
                "col_band_core_se", "col_blocks", "col_modes", "reference", "reference_se",
                "melting_Pe", "melting_note"],
               [(s["series"], s["phi"], s["Pe"], s["L"], s["n"], s["planned"], s["ordered"],
                 s["ordered"] / s["n"], s["f"], s["se"], s["se_within"], s["first"], s["q6"],
+                s["q6_se"], s["solid"], s["solid_se"], s["largest"], s["first_solid"],
                 s["onset"].replace(", ", " "), *s["prof"]["sol"][:5], *s["prof"]["col"][:5],
                 *ref[s["phi"], s["L"]][:2],
                 *melt[s["series"], s["phi"], s["L"]]) for s in states],
-              ["s", "g", "g", "d", "d", "d", "d", ".3f", ".4f", ".4f", ".4f", ".4f", ".3f", "s"]
+              ["s", "g", "g", "d", "d", "d", "d", ".3f", ".4f", ".4f", ".4f", ".4f", ".3f", ".3f",
+               ".4f", ".4f", ".4f", ".4f", "s"]
               + [".3g", ".3f", ".3f", "d", "d"] * 2 + [".4f", ".4f", ".4g", "s"])
     strain_figure(out, cases, ref)
     melting_figure(out, cases, states, ref)
+    rows = crystallite_figure(out, cases, states)
+    if rows:
+        write_csv(out / "fig06_crystallites.csv",
+                  ["Pe", "phi", "starts", "solid_fraction", "solid_fraction_se",
+                   "largest_crystallite", "start_solid_fraction", "q6_ratio", "q6_ratio_se",
+                   "string_fraction", "string_fraction_se", "start_string_fraction", "ordered"],
+                  rows, ["g", "g", "d", ".4f", ".4f", ".4f", ".4f", ".3f", ".3f", ".4f", ".4f",
+                         ".4f", "d"])
+        print("\nlocal crystallites against long-range order (rot, L = 20; starts' spread):")
+        for r in rows:
+            print(f"  Pe {r[0]:g} phi {r[1]:g} ({r[2]} starts): solid-like {r[3]:.3f} +- {r[4]:.3f}"
+                  f" (start {r[6]:.3f}, largest crystallite {r[5]:.3f}), Q6/rnd {r[7]:.2f} +-"
+                  f" {r[8]:.2f}, strings {r[9]:.3f} +- {r[10]:.3f} (start {r[11]:.3f}),"
+                  f" ordered {r[12]}/{r[2]}")
     print("wrote " + ", ".join(str(out / n) for n in ("dense_cases.csv", "dense_order.csv",
                                                        "dense_states.csv", "fig06_L20.png",
-                                                       "fig06_melting.png")))
+                                                       "fig06_melting.png",
+                                                       "fig06_crystallites.png/.csv")))
 
 
 if __name__ == "__main__":

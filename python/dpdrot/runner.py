@@ -68,8 +68,8 @@ def run_deck(deck: str | Path, cwd: str | Path, nprocs: int = 1, variables: dict
     """Run a deck (text or path) in cwd. Returns the CompletedProcess; its .stdout holds
     the screen output. With check, a failing run raises LammpsError naming the ERROR.
     $DPDROT_THREADS > 1 runs the OpenMP styles on that many threads (-sf omp -pk omp N):
-    one study on two threads outruns two single-threaded studies side by side
-    (doc/benchmarks.md, "Threads"; doc/studies.md)."""
+    1.43 x one thread at L = 20, 1.06 x at L = 10, where two one-thread runs side by side
+    gave 1.96 x (doc/benchmarks.md, "Threads or two runs side by side"; doc/studies.md)."""
     build = build or Build.find()
     cwd = Path(cwd)
     cwd.mkdir(parents=True, exist_ok=True)

@@ -276,6 +276,86 @@ def bond_order_random(n_bonds, l: int = 6):
     return mean, np.sqrt(1.0 / n - mean**2)
 
 
+@dataclass(frozen=True)
+class Crystallinity:
+    """Local crystalline order of one configuration (local_crystallinity)."""
+    solid: np.ndarray     # per particle: solid-like
+    largest: int          # particles in the largest crystallite (solid-like, connected)
+    crystallites: int     # crystallites of at least MIN_CRYSTALLITE particles
+
+    @property
+    def solid_fraction(self) -> float:
+        return float(self.solid.mean())
+
+    @property
+    def largest_fraction(self) -> float:
+        return self.largest / len(self.solid)
+
+
+# ten Wolde, Ruiz-Montero & Frenkel (J. Chem. Phys. 104, 9932, 1996): two neighbours are
+# "connected" when their normalised q6 vectors overlap by more than 0.7 (Re q6(i).q6(j)*),
+# a particle is solid-like with at least 7 connections (of about 12 in a close-packed
+# crystal); crystallites are the connected clusters of solid-like neighbours
+CONNECTION, MIN_CONNECTIONS, MIN_CRYSTALLITE = 0.7, 7, 10
+
+
+def local_crystallinity(x, box, r_cut: float, l: int = 6, connection: float = CONNECTION,
+                        min_connections: int = MIN_CONNECTIONS) -> Crystallinity:
+    """The solid-like particles of one configuration and their crystallites, by each
+    particle's own bond order: q_lm(i), the average of Y_lm over its bonds (pairs within
+    r_cut, the first minimum of g(r)), normalised over m; a bond is a connection when the
+    two ends' vectors overlap by more than `connection`. Unlike the global Q6 it finds
+    crystallites of any orientation, each in its own, among a disordered rest (the
+    "local crystallites" that the global Q6 averages away)."""
+    x = np.asarray(x, dtype=float)
+    i, j, d = shell_pairs(x, box, r_cut)
+    n = len(x)
+    if l % 2:
+        raise ValueError("odd l: a bond seen from its two ends would differ in sign")
+    y = _spherical_harmonics(l, d)                     # (l + 1, bonds), m = 0..l
+    # the bond seen from j is -d, and Y_lm(-d) = (-1)^l Y_lm(d) = Y_lm(d) for even l; the
+    # normalisation below makes the sum an average
+    q = np.zeros((n, l + 1), dtype=complex)
+    np.add.at(q, i, y.T)
+    np.add.at(q, j, y.T)
+    q = q.T
+    count = np.bincount(i, minlength=n) + np.bincount(j, minlength=n)
+    norm = np.sqrt(np.abs(q[0]) ** 2 + 2 * np.sum(np.abs(q[1:]) ** 2, axis=0))
+    qhat = q / np.where(norm > 0, norm, 1.0)
+    # sum over m = -l..l of qhat_m(i) conj qhat_m(j), with q_-m = (-1)^m conj q_m
+    overlap = (qhat[0, i] * np.conj(qhat[0, j])).real + 2 * np.sum(
+        (qhat[1:, i] * np.conj(qhat[1:, j])).real, axis=0)
+    linked = (overlap > connection) & (count[i] > 0) & (count[j] > 0)
+    connections = np.bincount(i[linked], minlength=n) + np.bincount(j[linked], minlength=n)
+    solid = connections >= min_connections
+    both = linked & solid[i] & solid[j]
+    graph = coo_matrix((np.ones(both.sum()), (i[both], j[both])), shape=(n, n))
+    _, label = connected_components(graph, directed=False)
+    sizes = np.bincount(label[solid], minlength=label.max() + 1) if solid.any() else np.zeros(1)
+    return Crystallinity(solid, int(sizes.max()), int(np.sum(sizes >= MIN_CRYSTALLITE)))
+
+
+def layer_structure(frames, box, axis: int, n_max: int) -> np.ndarray:
+    """Per frame, the structure factor S(k_n) = |sum_j exp(2 pi i n s_j)|^2 / N of the
+    density waves along `axis` (1: y, the gradient direction; 2: z) for n = 1..n_max,
+    shape (frames, n_max); s is the fractional coordinate along the axis, so the waves are
+    periodic in a Lees-Edwards cell (its tilt xy leaves y and z lattice planes). Random
+    positions give S = 1 on average at every n; layers of spacing l_axis / n give S of
+    order N. Comparing the gradient direction with the neutral one at the same n tells
+    shear-induced layering from the liquid's own structure-factor peak."""
+    if axis not in (1, 2):
+        raise ValueError(f"axis {axis}: the density waves along x are not periodic in a "
+                         "tilted cell")
+    frames = np.asarray(frames, dtype=float)
+    out = np.empty((len(frames), n_max))
+    n = np.arange(1, n_max + 1)
+    for k, (x, cell) in enumerate(zip(frames, cells(box, len(frames)))):
+        frac = np.linalg.solve(cell.h, (x - np.asarray(cell.lo)).T)[axis]
+        rho = np.exp(2j * np.pi * n[:, None] * frac[None, :]).sum(axis=1)
+        out[k] = np.abs(rho) ** 2 / len(x)
+    return out
+
+
 # ---- contact pairs and plane-resolved pair distributions --------------------------------
 
 PLANES = {"xy": (0, 1, 2), "xz": (0, 2, 1), "yz": (1, 2, 0)}
