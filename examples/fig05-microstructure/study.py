@@ -4,9 +4,11 @@
 independent builds each; the L = 10 record beside it shows whether the Pe 20 layering in y
 is a box effect.
 
-  /usr/bin/python3 examples/fig05-microstructure/study.py [workers] [out_dir] [tags]
-  (workers 0: no runs, only the analysis; out_dir default $DPDROT_RUNS/fig05-L20; tags: a
-  comma-separated subset, e.g. Pe1_r2)
+  /usr/bin/python3 examples/fig05-microstructure/study.py [workers] [out_dir] [tags] [L]
+  (workers 0: no runs, only the analysis; out_dir default $DPDROT_RUNS/fig05-L<L>; tags: a
+  comma-separated subset, e.g. Pe1_r2; L 20 by default, 10 for the box-size column: Pe 20
+  with three builds, the same deck and analysis, so that the layering along y at L = 10
+  and 20 is compared in one measure, analyze.py's density waves)
 
 Each case is one run of in.fig05 (mode full with the case's variables) in its own folder,
 resumable (dpdrot.runner.run_case). Start-up: three structural times R^2/(6 D_L) at rest
@@ -28,21 +30,25 @@ L, PHI = 20, 0.4
 # (Pe, time, equil, every, replicas)
 # three builds each: the error from the starts' spread (dpdrot.stats.combine_replicas)
 # needs three, and the runs hold fewer than ten structural times
-STATES = [(0.1, 650, 330, 2, 3), (1, 200, 100, 1, 3), (20, 150, 20, 1, 3)]
+STATES = {20: [(0.1, 650, 330, 2, 3), (1, 200, 100, 1, 3), (20, 150, 20, 1, 3)],
+          10: [(20, 150, 20, 1, 3)]}
 
 
-def plan():
-    return [dict(Pe=Pe, replica=k, time=time, equil=equil, every=every, L=L, phi=PHI)
-            for Pe, time, equil, every, n in STATES for k in range(1, n + 1)]
+def plan(box=L):
+    return [dict(Pe=Pe, replica=k, time=time, equil=equil, every=every, L=box, phi=PHI)
+            for Pe, time, equil, every, n in STATES[box] for k in range(1, n + 1)]
 
 
 def tag(c):
     return f"Pe{c['Pe']:g}_r{c['replica']}"
 
 
-def main(workers="2", out_dir=None, tags=None):
-    figure_study(HERE / "in.fig05", plan(), Path(out_dir or study_dir("fig05-L20")), tag,
-                 int(workers), analyze, tags=tags, what="the Figure 5 plan")
+def main(workers="2", out_dir=None, tags=None, box=str(L)):
+    box = int(box)
+    if box not in STATES:
+        raise SystemExit(f"study: no Figure 5 plan at L = {box} (L {' or '.join(map(str, STATES))})")
+    figure_study(HERE / "in.fig05", plan(box), Path(out_dir or study_dir(f"fig05-L{box}")), tag,
+                 int(workers), analyze, tags=tags, what=f"the Figure 5 plan at L = {box}")
 
 
 if __name__ == "__main__":
