@@ -30,7 +30,7 @@ HERE = Path(__file__).resolve().parent
 sys.path[:0] = [str(HERE.parents[1] / "python"), str(HERE)]
 
 from analyze import long_time_diffusion, frame_time, main as rdf_figure  # noqa: E402
-from dpdrot.figure import Figure  # noqa: E402
+from dpdrot.figure import Figure, legend_outside  # noqa: E402
 from dpdrot.hydro import HASIMOTO_XI  # noqa: E402
 from dpdrot.params import D0, ETA_S, KT  # noqa: E402
 from dpdrot.rheology import bicerano  # noqa: E402
@@ -101,7 +101,7 @@ def box_series(out, cases):
     ax.set_ylabel("D_L / D0")
     ax.set_title("Long-time self-diffusion against the box, lines: D_inf - b/L", fontsize=9)
     ax.set_xlim(0, None)
-    ax.legend(fontsize=7, loc="upper right")
+    legend_outside(ax)
     fig.save(["phi", "L", "D_L_over_D0", "D_L_over_D0_se", "yeh_hummer_solvent",
               "yeh_hummer_suspension", "D_inf_over_D0", "D_inf_over_D0_se", "slope_over_D0",
               "slope_over_D0_se", "yh_slope_solvent_over_D0", "yh_slope_suspension_over_D0"],

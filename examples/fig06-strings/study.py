@@ -20,12 +20,13 @@ import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parents[1] / "python"))
+sys.path[:0] = [str(HERE.parents[1] / "python"), str(HERE)]
 
 from dpdrot.params import D0, R_COLLOID  # noqa: E402
 from dpdrot.study import run_plan, start_seeds  # noqa: E402
+from extended import EXTENDED, MIN_TIME, run_time  # noqa: E402,F401
 
-MIN_TIME, FRAMES = 100.0, 400
+FRAMES = 400
 # (series, phi, Pe, L, starts): Figs 6-8 at L = 20 (2 starts), the box-size column at
 # L = 10 (3 starts: the transition is stochastic), the standard model at L = 20, and
 # "local crystallites above phi 0.5, long-range order only near 0.64": phi 0.5-0.64 at Pe 1
@@ -44,11 +45,15 @@ def strain(Pe):
 
 def case(series, phi, Pe, L, start):
     gdot = Pe * D0 / R_COLLOID**2
-    time = max(MIN_TIME, round(strain(Pe) / gdot / 50) * 50)
-    # a divisor of the 50-unit profile blocks and the 200-unit segments: no block is cut
+    time = run_time(gdot, strain(Pe))
+    # a divisor of the 50-unit profile blocks and the 200-unit segments: no block is cut;
+    # the plan's strain sets it, so that an extended case keeps its frames' spacing
     every = next(e for e in (1, 2, 5, 10, 25, 50) if e >= time / FRAMES)
-    return dict(series=series, phi=phi, Pe=Pe, L=L, time=time, every=every,
-                start=start, **start_seeds(start))
+    c = dict(series=series, phi=phi, Pe=Pe, L=L, time=time, every=every, start=start,
+             **start_seeds(start))
+    if tag(c) in EXTENDED:
+        c["time"] = run_time(gdot, EXTENDED[tag(c)])
+    return c
 
 
 def tag(c):
