@@ -101,7 +101,7 @@ endif()
 
 # --- the plugin ---------------------------------------------------------------------
 set(DPDROT_SOURCES src/dpdrotplugin.cpp src/pair_dpd_rot.cpp src/pair_exp_colloid.cpp
-  src/fix_mvv_rot.cpp src/fix_shardlow_rot.cpp src/dpdrot_sweep_list.cpp src/compute_pressure_rot.cpp
+  src/fix_mvv_rot.cpp src/fix_reneighbor_shear.cpp src/fix_shardlow_rot.cpp src/dpdrot_sweep_list.cpp src/compute_pressure_rot.cpp
   src/compute_pressure_rot_types.cpp
   src/compute_stress_rot_atom.cpp src/dpdrot_asym_sources.cpp)
 if(DPDROT_OPENMP)

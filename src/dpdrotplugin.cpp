@@ -12,6 +12,7 @@
 #include "compute_pressure_rot_types.h"
 #include "compute_stress_rot_atom.h"
 #include "fix_mvv_rot.h"
+#include "fix_reneighbor_shear.h"
 #include "fix_shardlow_rot.h"
 #include "pair_dpd_rot.h"
 #include "pair_exp_colloid.h"
@@ -67,6 +68,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "fix", "shardlow/rot",
                  "exact pairwise friction and noise for dpd/rot, Shardlow splitting (DPD-ROT)",
                  (void *) &make_fix<FixShardlowRot>);
+  register_style(reg, lmp, handle, "fix", "reneighbor/shear",
+                 "neighbor-list rebuilds by the displacements off the box's affine shear "
+                 "(DPD-ROT)",
+                 (void *) &make_fix<FixReneighborShear>);
   register_style(reg, lmp, handle, "compute", "pressure/rot",
                  "full (asymmetric) pressure tensor of noncentral forces (DPD-ROT)",
                  (void *) &make_compute<ComputePressureRot>);

@@ -5,6 +5,7 @@ from dpdrot import run_deck
 STYLES = ["pair style plugin dpd/rot", "pair style plugin dpd/rot/omp",
           "pair style plugin exp/colloid", "pair style plugin exp/colloid/omp",
           "fix style plugin mvv/rot", "fix style plugin shardlow/rot",
+          "fix style plugin reneighbor/shear",
           "fix style plugin mvv/rot/omp", "fix style plugin shardlow/rot/omp",
           "compute style plugin pressure/rot", "compute style plugin pressure/rot/types",
           "compute style plugin stress/rot/atom"]
