@@ -16,9 +16,13 @@
      2 max|D| + (|dxy| / Ly) (rc + 2 max|D|) < skin.
    This fix checks that after each step's position update and asks for a rebuild
    (force_reneighbor) when it fails; LAMMPS's own check is turned off by neigh_modify
-   once yes. Any other change of the box (lengths, xz, yz, origin, a flip) or of the
-   owned atoms rebuilds at once, and so does an atom that has moved half its sub-domain
-   (LAMMPS wraps and migrates atoms by at most one box and one sub-domain).
+   once yes. Any other change of the box (lengths, xz, yz, origin) or of the owned atoms
+   rebuilds at once, and so does a D of half the narrowest sub-domain (LAMMPS migrates
+   atoms by at most one sub-domain); fix deform forces its own rebuild at a flip. The box
+   must have yz = 0: a z image is shifted by (xz, yz, Lz), and with yz != 0 its affine
+   shift under a change of xy is not its owner's. The bound covers pairs within the pair
+   styles' cutoffs; a consumer reaching further (an occasional list with a larger cutoff)
+   is not covered. LAMMPS's "Dangerous builds" stays 0: its check is never called.
 ------------------------------------------------------------------------- */
 
 #include "fix_reneighbor_shear.h"
@@ -44,8 +48,8 @@ using namespace FixConst;
 FixReneighborShear::FixReneighborShear(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
   if (narg != 3)
-    error->all(FLERR, "Fix reneighbor/shear takes no arguments after its style (got {})",
-               narg - 3);
+    error->all(FLERR, "Illegal fix reneighbor/shear command: unknown argument {} (the fix "
+                      "takes none)", arg[3]);
   if (igroup != 0) error->all(FLERR, "Fix reneighbor/shear must be applied to group all");
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -57,7 +61,10 @@ FixReneighborShear::FixReneighborShear(LAMMPS *lmp, int narg, char **arg) : Fix(
 
 int FixReneighborShear::setmask()
 {
-  return POST_INTEGRATE | POST_NEIGHBOR;
+  int mask = 0;
+  mask |= POST_INTEGRATE;
+  mask |= POST_NEIGHBOR;
+  return mask;
 }
 
 void FixReneighborShear::init()
@@ -71,9 +78,28 @@ void FixReneighborShear::init()
                neighbor->skin);
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix reneighbor/shear does not support run_style respa");
-  int count = 0;
-  for (const auto &fix : modify->get_fix_by_style("^reneighbor/shear")) count += fix ? 1 : 0;
-  if (count > 1) error->all(FLERR, "More than one fix reneighbor/shear");
+  if (modify->get_fix_by_style("^reneighbor/shear").size() > 1)
+    error->all(FLERR, "More than one fix reneighbor/shear");
+  // a z image is shifted by (xz, yz, Lz): with yz != 0 its affine shift under a change of
+  // xy is not the owner's, and the bound does not hold
+  if (domain->yz != 0.0)
+    error->all(FLERR, "Fix reneighbor/shear needs a box without yz tilt (yz = {}): its bound "
+                      "holds for a changing xy tilt alone", domain->yz);
+  // energy minimization never calls this fix, and neigh_modify once yes would freeze its lists
+  if (update->whichflag == 2)
+    error->all(FLERR, "Fix reneighbor/shear cannot be used with minimize (unfix it and use "
+                      "neigh_modify once no)");
+  // the check must see the positions the forces will: no later fix may move atoms after it
+  const auto &fixes = modify->get_fix_list();
+  bool after = false;
+  for (size_t k = 0; k < fixes.size(); k++) {
+    if (fixes[k] == this) {
+      after = true;
+    } else if (after && (modify->fmask[k] & POST_INTEGRATE)) {
+      error->all(FLERR, "Fix reneighbor/shear must be the last fix with a post_integrate "
+                        "step: fix {} ({}) comes after it", fixes[k]->id, fixes[k]->style);
+    }
+  }
 }
 
 void FixReneighborShear::remember()
@@ -112,7 +138,8 @@ void FixReneighborShear::post_integrate()
   const double dxy = domain->xy - hold_box[3];
   const double shear = dxy / hold_box[1];
 
-  // half the narrowest sub-domain: the most an atom may move between migrations
+  // half the narrowest sub-domain: an atom migrates to a neighbouring sub-domain at most,
+  // and its fractional displacement is that of D (the flow streams with the fractional y)
   double width[3], sub = HUGE_VAL;
   box_widths(domain, width);
   for (int d = 0; d < 3; d++) {
@@ -120,8 +147,8 @@ void FixReneighborShear::post_integrate()
                             ? (domain->subhi_lamda[d] - domain->sublo_lamda[d]) * width[d]
                             : domain->subhi[d] - domain->sublo[d]);
   }
-  // one reduction: changed, max |D|^2, max |dx|^2, -(half the narrowest sub-domain)
-  double local[4] = {changed ? 1.0 : 0.0, 0.0, 0.0, -0.5 * sub};
+  // one reduction: changed, max |D|^2, -(half the narrowest sub-domain)
+  double local[3] = {changed ? 1.0 : 0.0, 0.0, -0.5 * sub};
   if (!changed) {
     for (int i = 0; i < nlocal; i++) {
       const double *h = &xhold[3 * i];
@@ -130,17 +157,16 @@ void FixReneighborShear::post_integrate()
       // velocity (h_rate lamda) is 0: any other origin is as correct, only less sparing
       const double ax = dx - shear * (h[1] - hold_box[7]);
       local[1] = std::max(local[1], ax * ax + dy * dy + dz * dz);
-      local[2] = std::max(local[2], dx * dx + dy * dy + dz * dz);
     }
   }
-  double all[4];
-  MPI_Allreduce(local, all, 4, MPI_DOUBLE, MPI_MAX, world);
+  double all[3];
+  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_MAX, world);
 
   const double skin = neighbor->skin;
   const double cut = neighbor->cutneighmax - skin;
   const double drift = std::sqrt(all[1]);
   const double reach = 2.0 * drift + std::fabs(shear) * (cut + 2.0 * drift);
-  if (all[0] > 0.0 || reach >= skin || std::sqrt(all[2]) >= -all[3]) {
+  if (all[0] > 0.0 || reach >= skin || drift >= -all[2]) {
     next_reneighbor = update->ntimestep;
     builds++;
   }

@@ -65,11 +65,16 @@ def builds(text):
     return int(line.split("=")[1])
 
 
-VARIANTS = [(fix, erate) for erate in ERATES for fix in (True, False)]
+# (fix, erate, ranks): the fix also on two ranks, split along x, the flow direction, where
+# atoms stream out of their sub-domains between builds (at erate 1: on two ranks the erate
+# 4 liquid, another trajectory, meets an overlap that blows up at this dt, with LAMMPS's
+# check too)
+VARIANTS = [(fix, erate, 1) for erate in ERATES for fix in (True, False)] + [(True, 1.0, 2)]
 
 
 def label(variant):
-    return f"{'reneighbor-shear' if variant[0] else 'lammps-check'}-erate{variant[1]:g}"
+    fix, erate, ranks = variant
+    return f"{'reneighbor-shear' if fix else 'lammps-check'}-erate{erate:g}-np{ranks}"
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +84,11 @@ def sheared(build, tmp_path_factory):
     runs = {}
     for variant in VARIANTS:
         path = tmp_path_factory.mktemp(label(variant))
-        runs[variant] = run_deck(deck(build.plugin, *variant), path).stdout, path
+        fix, erate, ranks = variant
+        text = deck(build.plugin, fix, erate)
+        if ranks > 1:
+            text = text.replace("units lj\n", f"units lj\nprocessors {ranks} 1 1\n")
+        runs[variant] = run_deck(text, path, nprocs=ranks).stdout, path
     return runs
 
 
@@ -90,6 +99,7 @@ def test_every_pair_within_the_cutoff_at_every_step(sheared, variant):
     frames = read_dump_frames(path / "pos.dump", ["x", "y", "z"])
     cells = read_dump_cells(path / "pos.dump")
     assert len(frames) == STEPS + 1 == len(energy)
+    assert energy.max() < 0.0                 # a liquid throughout, nothing blew up
     # the box sheared (to a strain of 1.5 or 6, flipping at each half box at erate 4: fix
     # deform's flips force their own rebuilds)
     assert max(abs(c.tilt[0]) for c in cells) > 1.0
@@ -102,7 +112,7 @@ def test_every_pair_within_the_cutoff_at_every_step(sheared, variant):
 
 @pytest.mark.parametrize("erate", ERATES)
 def test_fewer_builds_than_lammps_check(sheared, erate):
-    fix, check = (builds(sheared[fix, erate][0]) for fix in (True, False))
+    fix, check = (builds(sheared[fix, erate, 1][0]) for fix in (True, False))
     assert fix <= FEWER_BUILDS[erate] * check, (fix, check)
 
 
@@ -110,9 +120,15 @@ def test_fewer_builds_than_lammps_check(sheared, erate):
     ("neigh_modify once yes\nfix rebuild all reneighbor/shear\n",
      None),
     ("fix rebuild all reneighbor/shear\n", "needs neigh_modify once yes"),
-    ("neigh_modify once yes\nfix rebuild all reneighbor/shear 2\n", "takes no arguments"),
+    ("neigh_modify once yes\nfix rebuild all reneighbor/shear 2\n", "unknown argument 2"),
     ("neigh_modify once yes\ngroup half id <= 400\nfix rebuild half reneighbor/shear\n",
      "group all"),
+    ("neigh_modify once yes\nfix rebuild all reneighbor/shear\nfix again all reneighbor/shear\n",
+     "More than one"),
+    ("neigh_modify once yes\nchange_box all yz final 1.0\nfix rebuild all reneighbor/shear\n",
+     "without yz tilt"),
+    ("neigh_modify once yes\nfix rebuild all reneighbor/shear\nminimize 0 0 10 10\n",
+     "cannot be used with minimize"),
 ])
 def test_bad_input_stops_with_an_error(build, tmp_path, change, message):
     text = deck(build.plugin, False).replace("neigh_modify every 1 delay 0 check yes\ndump",
