@@ -233,7 +233,12 @@ def melting_figure(out, cases, states, ref):
                     label=f"{series} phi {phi:g} L {L}")
     ax.set_xscale("log")
     pes = sorted({c["Pe"] for c in cases})
-    ax.set_xticks(pes, [f"{p:g}" for p in pes])
+    # a label only where it clears the previous one (20 and 25 would overlap)
+    shown = [pes[0]] if pes else []
+    for p in pes[1:]:
+        if p / shown[-1] >= 1.4:
+            shown.append(p)
+    ax.set_xticks(pes, [f"{p:g}" if p in shown else "" for p in pes])
     ax.minorticks_off()
     ax.set_ylim(0, 1.02)
     ax.set_xlabel("Pe")
