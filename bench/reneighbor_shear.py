@@ -22,17 +22,13 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(REPO / "python"), str(REPO / "bench")]
 
-from dpdrot import loop_times, run_deck  # noqa: E402
+from dpdrot import list_builds, loop_times, run_deck  # noqa: E402
 from dpdrot.decks import PATHS  # noqa: E402
+from dpdrot.params import value  # noqa: E402
 from production import quartiles, write_results  # noqa: E402
 
 DECK = REPO / "examples/fig06-strings/in.fig06"
 CONTENDERS = ("shear", "check")     # -var reneighbor of examples/common/couette.lmp
-
-
-def builds(text):
-    return [int(line.split("=")[1]) for line in text.splitlines()
-            if line.startswith("Neighbor list builds")][-1]
 
 
 def main():
@@ -69,9 +65,9 @@ def main():
                     common, Pe=Pe, time=1 + args.time, reneighbor=c,
                     restart_in="start", restart_out="end",
                     segment_end=1 + args.time), timeout=3600).stdout
-                steps = round(args.time / 0.005)
+                steps = round(args.time / value("dt_production"))
                 rate[c].append(args.time / loop_times(text)[-1])
-                per_step[c].append(builds(text) / steps)
+                per_step[c].append(list_builds(text) / steps)
                 rows.append((Pe, c, r, rate[c][-1], per_step[c][-1]))
         ratio = np.array(rate["shear"]) / np.array(rate["check"])
         lines.append(f"  Pe {Pe:g}: reneighbor/shear {quartiles(rate['shear'])}, builds/step"

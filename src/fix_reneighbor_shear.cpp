@@ -113,6 +113,17 @@ void FixReneighborShear::remember()
   const double box[9] = {domain->xprd, domain->yprd, domain->zprd, domain->xy, domain->xz,
                          domain->yz, domain->boxlo[0], domain->boxlo[1], domain->boxlo[2]};
   std::copy(box, box + 9, hold_box);
+  // half the narrowest sub-domain of the build: an atom migrates to a neighbouring
+  // sub-domain at most, and its fractional displacement is that of D (the flow streams
+  // with the fractional y)
+  double width[3], sub = HUGE_VAL;
+  box_widths(domain, width);
+  for (int d = 0; d < 3; d++)
+    sub = std::min(sub, domain->triclinic
+                            ? (domain->subhi_lamda[d] - domain->sublo_lamda[d]) * width[d]
+                            : domain->subhi[d] - domain->sublo[d]);
+  MPI_Allreduce(&sub, &half_subdomain, 1, MPI_DOUBLE, MPI_MIN, world);
+  half_subdomain *= 0.5;
 }
 
 void FixReneighborShear::setup_post_neighbor()
@@ -138,17 +149,8 @@ void FixReneighborShear::post_integrate()
   const double dxy = domain->xy - hold_box[3];
   const double shear = dxy / hold_box[1];
 
-  // half the narrowest sub-domain: an atom migrates to a neighbouring sub-domain at most,
-  // and its fractional displacement is that of D (the flow streams with the fractional y)
-  double width[3], sub = HUGE_VAL;
-  box_widths(domain, width);
-  for (int d = 0; d < 3; d++) {
-    sub = std::min(sub, domain->triclinic
-                            ? (domain->subhi_lamda[d] - domain->sublo_lamda[d]) * width[d]
-                            : domain->subhi[d] - domain->sublo[d]);
-  }
-  // one reduction: changed, max |D|^2, -(half the narrowest sub-domain)
-  double local[3] = {changed ? 1.0 : 0.0, 0.0, -0.5 * sub};
+  // one reduction: changed, max |D|^2
+  double local[2] = {changed ? 1.0 : 0.0, 0.0};
   if (!changed) {
     for (int i = 0; i < nlocal; i++) {
       const double *h = &xhold[3 * i];
@@ -159,14 +161,14 @@ void FixReneighborShear::post_integrate()
       local[1] = std::max(local[1], ax * ax + dy * dy + dz * dz);
     }
   }
-  double all[3];
-  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_MAX, world);
+  double all[2];
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MAX, world);
 
   const double skin = neighbor->skin;
   const double cut = neighbor->cutneighmax - skin;
   const double drift = std::sqrt(all[1]);
   const double reach = 2.0 * drift + std::fabs(shear) * (cut + 2.0 * drift);
-  if (all[0] > 0.0 || reach >= skin || drift >= -all[2]) {
+  if (all[0] > 0.0 || reach >= skin || drift >= half_subdomain) {
     next_reneighbor = update->ntimestep;
     builds++;
   }

@@ -34,6 +34,7 @@ class FixReneighborShear : public Fix {
   std::vector<double> xhold;    // owned atoms' positions at the last build
   int nhold = 0;                // owned atoms then
   double hold_box[9];           // lx, ly, lz, xy, xz, yz, boxlo at the last build
+  double half_subdomain = 0.0;  // half the narrowest sub-domain then (all ranks)
   bigint builds = 0;            // builds this fix asked for
 
   void remember();

@@ -6,7 +6,8 @@ with an ERROR naming it."""
 import numpy as np
 import pytest
 
-from dpdrot import LammpsError, parse_thermo, read_dump_cells, read_dump_frames, run_deck
+from dpdrot import (LammpsError, list_builds, parse_thermo, read_dump_cells, read_dump_frames,
+                    run_deck)
 from dpdrot.structure import pair_vectors
 
 # a Lennard-Jones liquid (density 0.69 after the overlap test, T 1, rc 2.5, unshifted: a
@@ -60,11 +61,6 @@ def lj_energy(x, cell):
     return float(np.sum(4 * (r**-12 - r**-6)))
 
 
-def builds(text):
-    line = next(l for l in reversed(text.splitlines()) if l.startswith("Neighbor list builds"))
-    return int(line.split("=")[1])
-
-
 # (fix, erate, ranks): the fix also on two ranks, split along x, the flow direction, where
 # atoms stream out of their sub-domains between builds (at erate 1: on two ranks the erate
 # 4 liquid, another trajectory, meets an overlap that blows up at this dt, with LAMMPS's
@@ -112,7 +108,7 @@ def test_every_pair_within_the_cutoff_at_every_step(sheared, variant):
 
 @pytest.mark.parametrize("erate", ERATES)
 def test_fewer_builds_than_lammps_check(sheared, erate):
-    fix, check = (builds(sheared[fix, erate, 1][0]) for fix in (True, False))
+    fix, check = (list_builds(sheared[fix, erate, 1][0]) for fix in (True, False))
     assert fix <= FEWER_BUILDS[erate] * check, (fix, check)
 
 

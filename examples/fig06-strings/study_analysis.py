@@ -61,6 +61,11 @@ COLOURS = {("rot", 20): "Blues", ("rot", 10): "Oranges", ("std", 20): "Greens",
 NAN = float("nan")
 
 
+def spread_se(values):
+    """The standard error of a state's mean from its starts' spread (NaN for one start)."""
+    return float(mean_sem(values)[1]) if len(values) >= 2 else NAN
+
+
 def stats(x, nblocks=5):
     """(mean, SE) of a correlated series (cautious_mean over at most nblocks blocks)."""
     x = np.asarray(x, dtype=float)
@@ -360,13 +365,13 @@ def main(study=None, out_dir=None):
         f = [c["f"][0] for c in cs]
         states.append(dict(zip(("series", "phi", "Pe", "L"), key), n=len(cs),
                            planned=planned.get(key, 0), ordered=sum(c["ordered"] for c in cs),
-                           f=float(np.mean(f)), se=float(mean_sem(f)[1]) if len(f) >= 2 else NAN,
+                           f=float(np.mean(f)), se=spread_se(f),
                            se_within=float(np.sqrt(sum(c["f"][1] ** 2 for c in cs)) / len(cs)),
                            first=float(np.mean([c["first"][0] for c in cs])),
                            q6=float(np.mean([c["q6"][0] for c in cs])),
-                           q6_se=float(mean_sem([c["q6"][0] for c in cs])[1]) if len(cs) >= 2 else NAN,
+                           q6_se=spread_se([c["q6"][0] for c in cs]),
                            solid=float(np.mean([c["solid"][0] for c in cs])),
-                           solid_se=float(mean_sem([c["solid"][0] for c in cs])[1]) if len(cs) >= 2 else NAN,
+                           solid_se=spread_se([c["solid"][0] for c in cs]),
                            largest=float(np.mean([c["largest"] for c in cs])),
                            first_solid=float(np.mean([c["first_solid"] for c in cs])),
                            onset=", ".join(f"{c['onset']:.1f}" for c in cs if c["ordered"]) or "-",
@@ -405,7 +410,8 @@ def main(study=None, out_dir=None):
                "fraction", "fraction_se_starts", "fraction_se_within", "first_fraction",
                "q6_ratio", "q6_ratio_se", "solid_fraction", "solid_fraction_se",
                "largest_crystallite", "first_solid_fraction", "ordering_strains",
-               "sol_p_linear", "sol_band_core", "sol_band_core_se", "sol_blocks", "sol_modes", "col_p_linear", "col_band_core",
+               "sol_p_linear", "sol_band_core", "sol_band_core_se", "sol_blocks", "sol_modes",
+               "col_p_linear", "col_band_core",
                "col_band_core_se", "col_blocks", "col_modes", "reference", "reference_se",
                "melting_Pe", "melting_note"],
               [(s["series"], s["phi"], s["Pe"], s["L"], s["n"], s["planned"], s["ordered"],

@@ -12,7 +12,7 @@
              (Brownian osmotic term; Frank et al. 2003's model family): steady phi(y)"""
 
 from .runner import Build, LammpsError, run_deck  # noqa: F401
-from .readers import (loop_times, parse_thermo, read_ave_chunk, read_ave_time,  # noqa: F401
+from .readers import (list_builds, loop_times, parse_thermo, read_ave_chunk, read_ave_time,  # noqa: F401
                       read_csv, read_dump_box, read_dump_cells, read_dump_frames,
                       read_last_dump, read_pair_table, rows_by)
 from .stats import (BlockStats, block_average, cautious_mean, combine_replicas, correlated_mean,  # noqa: F401

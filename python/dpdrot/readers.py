@@ -14,6 +14,11 @@ def loop_times(text: str) -> list[float]:
     return [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+) on", text)]
 
 
+def list_builds(text: str) -> int:
+    """LAMMPS's "Neighbor list builds" of the last run in a log or screen output."""
+    return int(re.findall(r"^Neighbor list builds = (\d+)", text, re.M)[-1])
+
+
 def parse_thermo(text: str) -> list[dict[str, np.ndarray]]:
     """Thermo blocks of a LAMMPS log or screen output, one dict per run."""
     runs = []

@@ -307,11 +307,11 @@ def local_crystallinity(x, box, r_cut: float, l: int = 6, connection: float = CO
     two ends' vectors overlap by more than `connection`. Unlike the global Q6 it finds
     crystallites of any orientation, each in its own, among a disordered rest (the
     "local crystallites" that the global Q6 averages away)."""
+    if l % 2:
+        raise ValueError("odd l: a bond seen from its two ends would differ in sign")
     x = np.asarray(x, dtype=float)
     i, j, d = shell_pairs(x, box, r_cut)
     n = len(x)
-    if l % 2:
-        raise ValueError("odd l: a bond seen from its two ends would differ in sign")
     y = _spherical_harmonics(l, d)                     # (l + 1, bonds), m = 0..l
     # the bond seen from j is -d, and Y_lm(-d) = (-1)^l Y_lm(d) = Y_lm(d) for even l; the
     # normalisation below makes the sum an average
@@ -319,13 +319,12 @@ def local_crystallinity(x, box, r_cut: float, l: int = 6, connection: float = CO
     np.add.at(q, i, y.T)
     np.add.at(q, j, y.T)
     q = q.T
-    count = np.bincount(i, minlength=n) + np.bincount(j, minlength=n)
     norm = np.sqrt(np.abs(q[0]) ** 2 + 2 * np.sum(np.abs(q[1:]) ** 2, axis=0))
     qhat = q / np.where(norm > 0, norm, 1.0)
     # sum over m = -l..l of qhat_m(i) conj qhat_m(j), with q_-m = (-1)^m conj q_m
     overlap = (qhat[0, i] * np.conj(qhat[0, j])).real + 2 * np.sum(
         (qhat[1:, i] * np.conj(qhat[1:, j])).real, axis=0)
-    linked = (overlap > connection) & (count[i] > 0) & (count[j] > 0)
+    linked = overlap > connection
     connections = np.bincount(i[linked], minlength=n) + np.bincount(j[linked], minlength=n)
     solid = connections >= min_connections
     both = linked & solid[i] & solid[j]
