@@ -40,8 +40,9 @@ include ${examples}/common/case_end.lmp
 """
 TIME, SEGMENT = 6, 1.0
 OUTPUTS = ("temps.dat", "atoms.dump", "final.dump")
-# random kills, each at a moment drawn over 15-60 % of an uninterrupted case's duration
-# after the (re)start
+# random kills, each at a moment drawn over 15-60 % of what is left of an uninterrupted
+# case's duration after the (re)start (of the whole duration, late kills would miss a case
+# near its end, and whether three landed was chance: it failed in 2 of 4 runs that day)
 RANDOM_KILLS = 6
 # set by hand: at least half the kills land while the case runs, and at least two resumes
 # start from a restart, for the test to exercise resuming
@@ -128,7 +129,8 @@ def test_random_kills_resume_bitwise(build, reference, tmp_path):
         marker = newest_marker(case) if case.exists() else None
         if marker:
             resumed_from.add(marker["step"])
-        killed += run_killed(deck, case, build, rng.uniform(0.15, 0.6) * duration)
+        left = 1.0 - (marker["step"] / round(TIME / 0.005) if marker else 0.0)
+        killed += run_killed(deck, case, build, rng.uniform(0.15, 0.6) * left * duration)
         if killed == RANDOM_KILLS or (case / "done").exists():
             break
     finish(deck, case, build)
