@@ -99,13 +99,27 @@ run 0
 
 def test_structural_times_are_the_recorded_ones():
     """dpdrot.study.STRUCTURAL_TIME, which the studies' lengths and windows read, is the
-    L = 10 record's R^2 / (6 D_L) (doc/figures/fig03_diffusion.csv), each to a time unit."""
+    longest R^2 / (6 D_L) over the boxes of Figure 3's record (doc/figures/fig03_boxes.csv),
+    each to a time unit, and inf exactly where the colloids stayed caged: where that time
+    exceeds the time sampled in some box."""
+    import math
     from conftest import REPO
     from dpdrot import read_csv
+    from dpdrot.params import D0, R_COLLOID
     from dpdrot.study import STRUCTURAL_TIME, structural_time
-    t = read_csv(REPO / "doc" / "figures" / "fig03_diffusion.csv")
-    recorded = {round(float(p), 1): float(x) for p, x in zip(t["phi"], t["relaxation_time"])}
+    t = read_csv(REPO / "doc" / "figures" / "fig03_boxes.csv")
+    recorded, caged = {}, set()
+    for p, sampled, x in zip(t["phi"], t["sampled_time"], t["D_L_over_D0"]):
+        phi, tau = round(float(p), 1), R_COLLOID**2 / (6 * D0 * float(x))
+        recorded[phi] = max(recorded.get(phi, 0.0), tau)
+        if tau > float(sampled):
+            caged.add(phi)
     assert set(recorded) == set(STRUCTURAL_TIME)
+    assert caged == {phi for phi, tau in STRUCTURAL_TIME.items() if math.isinf(tau)}
     for phi, tau in STRUCTURAL_TIME.items():
-        assert abs(tau - recorded[phi]) <= 1.0, (phi, tau, recorded[phi])
+        if phi not in caged:
+            assert abs(tau - recorded[phi]) <= 1.0, (phi, tau, recorded[phi])
     assert structural_time(0.0) == 0.0 and structural_time(0.499) == STRUCTURAL_TIME[0.5]
+    # a glass under shear: a strain of one
+    assert structural_time(0.6, shear_rate=0.01) == pytest.approx(100.0)
+    assert math.isinf(structural_time(0.6))

@@ -12,8 +12,10 @@ Each case is one run of in.fig03 (mode full with the case's variables) in its ow
 resumable (dpdrot.runner.run_case). Start-up: one structural time (the builder's
 disordered start relaxes its contacts by diffusion), at least 20 time units; sampling: three
 structural times, at least 200 time units, at most about 400 frames. The structural times
-are those of the L = 10 record (doc/figures/fig03_diffusion.csv); analyze.py flags a phi
-whose own sampled time falls short of three of its measured ones.
+are dpdrot.study.STRUCTURAL_TIME (this study's own record of L = 10 and 14); a glass
+(phi 0.6) runs the record's GLASS_REST_TIME after GLASS_REST_EQUIL, less than one of its
+structural times; analyze.py flags a phi whose own sampled time falls short of three of
+its measured ones.
 
 The analysis writes, into out_dir: fig03.png / .csv (L = 20, g to 8 R) with
 fig03_diffusion.csv, and fig03_boxes.png / .csv: D_L / D0 at each L, the linear fit in 1/L
@@ -21,6 +23,7 @@ fig03_diffusion.csv, and fig03_boxes.png / .csv: D_L / D0 at each L, the linear 
 solvent's eta_s and for the suspension's eta0_r eta_s (Bicerano's eta0_r): which of the two
 the measured slope follows is the finding."""
 
+import math
 import sys
 from pathlib import Path
 
@@ -29,12 +32,13 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path[:0] = [str(HERE.parents[1] / "python"), str(HERE)]
 
-from analyze import long_time_diffusion, frame_time, main as rdf_figure  # noqa: E402
+from analyze import frame_time, long_time_diffusion, main as rdf_figure, sampled_time  # noqa: E402
 from dpdrot.figure import Figure, legend_outside  # noqa: E402
 from dpdrot.hydro import HASIMOTO_XI  # noqa: E402
-from dpdrot.params import D0, ETA_S, KT  # noqa: E402
+from dpdrot.params import D0, ETA_S, KT, R_COLLOID  # noqa: E402
 from dpdrot.rheology import bicerano  # noqa: E402
-from dpdrot.study import STRUCTURAL_TIME, figure_study, study_dir  # noqa: E402
+from dpdrot.study import (GLASS_REST_EQUIL, GLASS_REST_TIME, STRUCTURAL_TIME,  # noqa: E402
+                          figure_study, study_dir)
 
 PHIS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6)
 BOXES = (20, 14, 10)
@@ -43,9 +47,12 @@ MAX_FRAMES = 400
 
 def case(phi, L):
     tau = STRUCTURAL_TIME[phi]
-    time = max(200, 50 * round(3 * tau / 50 + 0.5))
+    if math.isinf(tau):     # a glass: the record's length, marked by the analysis
+        time, equil = GLASS_REST_TIME, GLASS_REST_EQUIL
+    else:
+        time, equil = max(200, 50 * round(3 * tau / 50 + 0.5)), max(20, tau)
     every = next(e for e in (2, 5, 10, 25) if time / e <= MAX_FRAMES)
-    return dict(phi=phi, L=L, time=time, equil=max(20, tau), every=every)
+    return dict(phi=phi, L=L, time=time, equil=equil, every=every)
 
 
 def plan():
@@ -70,10 +77,10 @@ def box_series(out, cases):
             dump = out / tag(dict(phi=phi, L=L)) / f"colloids_phi{phi:g}.dump"
             if (dump.parent / "done").exists() and dump.exists():
                 d, se = long_time_diffusion(dump, frame_time(dump))
-                pts.append((L, d, se))
+                pts.append((L, d, se, sampled_time(dump)))
         if not pts:
             continue
-        L, d, se = (np.array(v, dtype=float) for v in zip(*pts))
+        L, d, se, sampled = (np.array(v, dtype=float) for v in zip(*pts))
         colour = f"C{k}"
         ax.errorbar(1 / L, d / D0, yerr=se / D0, fmt="o", color=colour, capsize=2,
                     label=f"phi {phi:g}")
@@ -92,8 +99,13 @@ def box_series(out, cases):
                 f" (eta_s, {(b - slopes['solvent']) / b_se:+.1f} SE) and "
                 f"{slopes['suspension'] / D0:.3f} (eta0_r eta_s, "
                 f"{(b - slopes['suspension']) / b_se:+.1f} SE)")
-        for l, x, e in zip(L, d, se):
-            rows.append((phi, l, x / D0, e / D0,
+        for l, x, e, t in zip(L, d, se, sampled):
+            tau = R_COLLOID**2 / (6 * x)
+            if tau > t:
+                fig.say(f"phi {phi:g}, L = {l:g}: R^2 / (6 D_L) = {tau:.0f} exceeds the "
+                        f"{t:.0f} time units sampled: caged over the run (a glass), D_L an "
+                        "upper bound")
+            rows.append((phi, l, t, x / D0, e / D0,
                          (x + slopes["solvent"] / l) / D0, (x + slopes["suspension"] / l) / D0,
                          d_inf / D0, d_inf_se / D0, b / D0, b_se / D0,
                          slopes["solvent"] / D0, slopes["suspension"] / D0))
@@ -102,7 +114,7 @@ def box_series(out, cases):
     ax.set_title("Long-time self-diffusion against the box, lines: D_inf - b/L", fontsize=9)
     ax.set_xlim(0, None)
     legend_outside(ax)
-    fig.save(["phi", "L", "D_L_over_D0", "D_L_over_D0_se", "yeh_hummer_solvent",
+    fig.save(["phi", "L", "sampled_time", "D_L_over_D0", "D_L_over_D0_se", "yeh_hummer_solvent",
               "yeh_hummer_suspension", "D_inf_over_D0", "D_inf_over_D0_se", "slope_over_D0",
               "slope_over_D0_se", "yh_slope_solvent_over_D0", "yh_slope_suspension_over_D0"],
              rows)

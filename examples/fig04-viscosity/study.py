@@ -48,7 +48,7 @@ sys.path.insert(0, str(HERE))
 from analyze import green_kubo_main, low_pe_main, main as analyze, matched_verdict  # noqa: E402
 from dpdrot.params import D0, ETA_S, ETA_S_STANDARD, R_COLLOID, value  # noqa: E402
 from dpdrot.rheology import bicerano  # noqa: E402
-from dpdrot.study import (STRUCTURAL_TIME, figure_study, start_seeds, study_dir,  # noqa: E402
+from dpdrot.study import (figure_study, start_seeds, structural_time, study_dir,  # noqa: E402
                           viscosity_run_length)
 
 DT = value("dt_production")
@@ -90,7 +90,7 @@ def low_pe_cases(phi, Pe, L, min_starts=1, eps=0.05):
     value in a few relaxation times). The structural times are those of D_L without the
     Yeh-Hummer correction (which would raise D_L): the longer, safe side."""
     gdot = Pe * D0 / R_COLLOID**2
-    tau = STRUCTURAL_TIME[phi]
+    tau = structural_time(phi, gdot)
     time = max(viscosity_run_length(ETA_S * float(bicerano(phi)), L**3, gdot, eps,
                                     t_max=float("inf")), 3 * tau)
     c = dict(series="rot", phi=phi, Pe=Pe, dt=DT, L=L, time=round(time),
@@ -153,9 +153,11 @@ def plan(name):
                  (0.1, 0.1, 10, 1), (0.1, 0.2, 10, 1), (0.3, 0.1, 10, 1), (0.4, 0.1, 10, 1)]
         return solvent + [c for state in order for c in low_pe_cases(*state)]
     if name == "green-kubo-dense":
-        return [dict(series="rot", phi=phi, Pe=0, dt=DT, L=10, time=time,
-                     equil=3 * STRUCTURAL_TIME[phi], **({"start": k, **start_seeds(k)} if k > 1 else {}))
-                for phi, time in ((0.5, 12000), (0.4, 6000)) for k in (1, 2, 3)]
+        # begun with three structural times of the table then (266 and 109): the analysis
+        # takes its start-up and window from the runs' own autocorrelation
+        return [dict(series="rot", phi=phi, Pe=0, dt=DT, L=10, time=time, equil=equil,
+                     **({"start": k, **start_seeds(k)} if k > 1 else {}))
+                for phi, time, equil in ((0.5, 12000, 798), (0.4, 6000, 327)) for k in (1, 2, 3)]
     raise SystemExit(f"study.py: unknown plan {name}: use readings, zero-shear, green-kubo, "
                      "green-kubo-dense, matched or low-pe")
 

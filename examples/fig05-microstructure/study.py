@@ -11,8 +11,8 @@ is a box effect.
   and 20 is compared in one measure, analyze.py's density waves)
 
 Each case is one run of in.fig05 (mode full with the case's variables) in its own folder,
-resumable (dpdrot.runner.run_case). Start-up: three structural times R^2/(6 D_L) at rest
-(109 time units at phi 0.4, doc/figures/fig03_diffusion.csv) at Pe 0.1, where the
+resumable (dpdrot.runner.run_case). Start-up: 330 time units, more than three structural
+times R^2/(6 D_L) at rest (96 at phi 0.4, dpdrot.study.STRUCTURAL_TIME) at Pe 0.1, where the
 structure relaxes by diffusion, 100 at Pe 1, 20 at Pe 20 (the strain orders it within a
 time unit); sampling: a strain of 1 at Pe 0.1 (643 time units), 3 at Pe 1, 150 time
 units at Pe 20 (a strain of 47). Then analyze.py on every finished case."""

@@ -15,25 +15,28 @@ The plan:
   3 starts each, 3000 time units after 20, the recorded length (the centre/edge ratio's
   blocks settle within 1000);
 - phi 0.26, W = 12 at accel 0.23 (the largest Pe): 2 starts, the box-width check;
-- phi 0.5, W = 8 at accel 0.23 and 0.45 (Figure 12's Poiseuille series): 3 starts, 1000
-  time units: 3.8 structural times R^2/(6 D_L) = 266 (D_L/D0 = 0.040, doc/rheology.md).
+- phi 0.5, W = 8 at accel 0.23 and 0.45 (Figure 12's Poiseuille series): 3 starts, three
+  structural times R^2/(6 D_L) at rest (dpdrot.study.STRUCTURAL_TIME: 566, so 1700 time
+  units; the channel's shear relaxes it faster, so this is the safe side).
 
 The cheapest cases run first and the starts of a (phi, accel, W) together, so that a session
 finishes whole states."""
 
+import math
 import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "python"))
 
-from dpdrot.study import run_plan, start_seeds  # noqa: E402
+from dpdrot.study import STRUCTURAL_TIME, run_plan, start_seeds  # noqa: E402
 
 H, EQUIL = 10, 20
 # (phi, accel, W, starts, time)
 STATES = ([(0.26, accel, 8, 3, 3000) for accel in (0.023, 0.07, 0.23)]
           + [(0.26, 0.23, 12, 2, 3000)]
-          + [(0.5, accel, 8, 3, 1000) for accel in (0.23, 0.45)])
+          + [(0.5, accel, 8, 3, 100 * math.ceil(3 * STRUCTURAL_TIME[0.5] / 100))
+             for accel in (0.23, 0.45)])
 
 
 def case(phi, accel, W, start, time):

@@ -3,6 +3,7 @@ with run lengths from the stress-fluctuation estimate of a Lees-Edwards viscosit
 
 from __future__ import annotations
 
+import math
 import re
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -12,18 +13,28 @@ from .runner import run_case, runs_dir
 
 
 # The structural relaxation time R^2 / (6 D_L) at rest, time units, per nominal phi: the
-# L = 10 record doc/figures/fig03_diffusion.csv (D_L without the Yeh-Hummer correction,
-# which would raise D_L: the longer, safe side for run lengths). The studies' start-ups,
-# minimum lengths and Green-Kubo windows read it here (unittest/test_params.py checks it
-# against the CSV).
-STRUCTURAL_TIME = {0.1: 31, 0.2: 22, 0.3: 42, 0.4: 109, 0.5: 266, 0.6: 933}
+# longest over the boxes of the record doc/figures/fig03_boxes.csv (L = 10 and 14; D_L
+# without the Yeh-Hummer correction, which would raise D_L: the longer, safe side for run
+# lengths). A phi whose colloids stay caged over the record's runs (the time exceeds the
+# time sampled: they moved less than a radius) is a glass, inf here: phi 0.6, D_L/D0 1.0e-4
+# at L = 10 and 8.6e-4 at L = 14 over 2800 time units (more than 12 500). The studies'
+# start-ups, minimum lengths and Green-Kubo windows read it here (unittest/test_params.py
+# checks it against the CSV).
+STRUCTURAL_TIME = {0.1: 20, 0.2: 26, 0.3: 41, 0.4: 96, 0.5: 566, 0.6: math.inf}
+# a glass's runs at rest: the length of the record's (marked in each record as less than
+# one structural time: its g(r) and stresses are those of the start's cage, averaged over
+# the box and over starts, not over time)
+GLASS_REST_TIME, GLASS_REST_EQUIL = 2800, 933
 
 
-def structural_time(phi: float) -> float:
-    """STRUCTURAL_TIME of the nominal phi nearest to phi (0 for the pure solvent)."""
+def structural_time(phi: float, shear_rate: float = 0.0) -> float:
+    """STRUCTURAL_TIME of the nominal phi nearest to phi (0 for the pure solvent). A glass
+    under shear relaxes by the strain, which breaks its cages: 1 / shear_rate (a strain of
+    one), inf at rest."""
     if phi < 0.05:
         return 0.0
-    return float(STRUCTURAL_TIME[min(STRUCTURAL_TIME, key=lambda k: abs(k - phi))])
+    tau = float(STRUCTURAL_TIME[min(STRUCTURAL_TIME, key=lambda k: abs(k - phi))])
+    return 1.0 / shear_rate if math.isinf(tau) and shear_rate > 0 else tau
 
 
 def viscosity_run_length(eta: float, volume: float, shear_rate: float, eps: float,
