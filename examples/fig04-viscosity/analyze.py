@@ -22,7 +22,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from dpdrot import loop_times, ratio_error, read_csv  # noqa: E402
 from dpdrot.stats import BlockStats, combine_replicas  # noqa: E402
-from dpdrot.study import STRUCTURAL_TIME  # noqa: E402
+from dpdrot.study import STRUCTURAL_TIME, structural_time  # noqa: E402
 from dpdrot.figure import (Figure, arguments, legend_outside,  # noqa: E402
                            mark_clipped_error_bars, regime)
 from dpdrot.params import ETA_S, R_COLLOID, R_HYDRO, R_HYDRO_SE  # noqa: E402
@@ -172,11 +172,14 @@ def green_kubo_main(run_dir=".", le_dir=None):
         series, phi, phi_actual, Pe, gdot, dt, L, nc, name = line.split()
         steps = case_file({"path": run / name}, "steps")
         if steps.exists():
-            p, sample = np.loadtxt(steps, comments="#")[:, 1:10], float(dt)
+            data, sample = np.loadtxt(steps, comments="#"), float(dt)
         else:
             # the stress file's one-time-unit means: the integral of their autocorrelation
             # (half weight at lag 0) is the every-step one at windows beyond a time unit
-            p, sample = np.loadtxt(run / name, comments="#")[:, 1:10], 1.0
+            data, sample = np.loadtxt(run / name, comments="#"), 1.0
+        # from three structural times after the build on (a start-up planned with a shorter
+        # table is completed here), so that no start carries its build
+        p = data[data[:, 0] * float(dt) >= 3 * structural_time(float(phi)), 1:10]
         for w in GK_WINDOWS[round(float(phi), 1)]:
             eta, lags, running = green_kubo_viscosity(p, float(L) ** 3, sample, w)
             starts.setdefault((series, round(float(phi), 2), w), []).append(
