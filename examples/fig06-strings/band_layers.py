@@ -1,0 +1,132 @@
+#!/usr/bin/python3
+"""Which layers of an ordered string crystal carry the high-shear band (issue 38, Figure 8's
+mechanism): the colloids of each crystal layer normal to the gradient (y) and the solvent's
+shear rate across each gap between neighbouring layers, over a case's ordered stretch.
+
+  /usr/bin/python3 examples/fig06-strings/band_layers.py CASE_DIR FROM_TIME [CASE_DIR FROM_TIME ...]
+
+CASE_DIR is a finished case of study.py (its colloid dump and solvent profile), FROM_TIME the
+time from which it is ordered (study_analysis.py's ordering strain / gdot). Layers: the
+occupied runs of a fine histogram of the colloids' y over the stretch (a crystal's layers
+are separated by empty bins). A gap's rate: the difference of the block's solvent velocity,
+interpolated at the two layers' y (the periodic profile continued across the Lees-Edwards
+face by the jump gdot Ly), over their distance. Per block the rate of the gaps between the
+sparser half of the layers (fewer colloids than the median) and that between the denser
+half; their difference, over blocks merged into at least 4 time units' worth of strain
+correlation (blocks of 50 time units in pairs), with its SE. Prints one line per layer and
+the verdict; a difference beyond 3 SE ties the band to the layers' occupancy."""
+
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path[:0] = [str(HERE.parents[1] / "python"), str(HERE)]
+
+from analyze import steps_of  # noqa: E402
+from dpdrot import mean_sem, read_ave_chunk, read_dump_cells, read_dump_frames  # noqa: E402
+from dpdrot.params import R_COLLOID  # noqa: E402
+from dpdrot.readers import kept_outputs  # noqa: E402
+
+FINE = 0.25         # histogram bin (a layer spans 2-3 of them; gaps are empty)
+MERGE = 2           # consecutive profile blocks averaged into one sample
+
+
+def layers_of(ys, ly):
+    """(centres, colloids per frame) of the occupied runs of the y histogram (ys: frames,
+    colloids), periodic in ly."""
+    nbin = int(round(ly / FINE))
+    hist = sum(np.histogram(np.mod(y, ly), bins=nbin, range=(0, ly))[0] for y in ys) / len(ys)
+    occupied = hist > 0.5
+    if occupied.all():
+        raise ValueError("no empty bin of the y histogram over the stretch: no crystal layers "
+                         "normal to the gradient that stay in place")
+    order = np.roll(np.arange(nbin), -int(np.argmin(occupied)))
+    runs, run = [], []
+    for i in order:
+        if occupied[i]:
+            run.append(i)
+        elif run:
+            runs.append(run)
+            run = []
+    if run:
+        runs.append(run)
+    if max(len(r) for r in runs) * FINE > 2 * R_COLLOID:
+        raise ValueError("an occupied run of the y histogram is wider than a diameter: the "
+                         "layers are not resolved over the stretch")
+    centres, counts = [], []
+    for r in runs:
+        # unwrap a run across the face before its mean
+        idx = np.array(r, dtype=float)
+        idx[idx < idx[0]] += nbin
+        centres.append((np.average(idx + 0.5, weights=hist[r]) * FINE) % ly)
+        counts.append(hist[r].sum())
+    k = np.argsort(centres)
+    return np.array(centres)[k], np.array(counts)[k]
+
+
+def gap_rates(y_bins, u_blocks, centres, ly, gdot):
+    """(blocks, layers) rate across the gap from each layer to the next (periodic)."""
+    # the profile continued one period on each side: u(y + ly) = u(y) + gdot ly
+    y = np.concatenate([y_bins - ly, y_bins, y_bins + ly])
+    u = np.concatenate([u_blocks - gdot * ly, u_blocks, u_blocks + gdot * ly], axis=1)
+    upper = np.append(centres[1:], centres[0] + ly)
+    lo = np.array([np.interp(centres, y, b) for b in u])
+    hi = np.array([np.interp(upper, y, b) for b in u])
+    return (hi - lo) / (upper - centres)
+
+
+def analyse(folder, t_from):
+    folder = Path(folder)
+    series, phi, phi_actual, pe, gdot, dt, ly, tag = (folder / "cases.txt").read_text().split()
+    gdot, dt, ly = float(gdot), float(dt), float(ly)
+    dump = folder / f"colloids_{tag}.dump"
+    frames, cells = read_dump_frames(dump, ["y"]), read_dump_cells(dump)
+    steps = steps_of(dump)
+    steps = steps[kept_outputs(steps)]
+    keep = steps * dt >= t_from
+    ys = [f[:, 0] - c.lo[1] for f, c, k in zip(frames, cells, keep) if k]
+    if not ys:
+        raise ValueError(f"no frame from t = {t_from:g} (the run ends at {steps[-1] * dt:g})")
+    centres, counts = layers_of(ys, ly)
+    psteps, cols, data = read_ave_chunk(folder / f"usol_{tag}.dat")
+    pkeep = np.asarray(psteps) * dt > t_from
+    y_bins = data[0, :, cols.index("Coord1")] * ly
+    u = data[pkeep][:, :, cols.index("vx")]
+    n = len(u) // MERGE * MERGE
+    u = u[:n].reshape(-1, MERGE, u.shape[1]).mean(axis=1)
+    if len(u) < 2:
+        raise ValueError(f"{len(u)} profile samples of {MERGE} blocks from t = {t_from:g}: "
+                         "fewer than two")
+    rates = gap_rates(y_bins, u, centres, ly, gdot)
+    # a gap belongs to the sparser half when both its layers do
+    pair = np.append(counts[1:], counts[0]) + counts
+    sparse = pair < np.median(pair)
+    dense = pair > np.median(pair)
+    print(f"{folder.name}: {len(ys)} frames, {len(u)} samples of {MERGE} blocks from t = {t_from:g}")
+    for c, m, r in zip(centres, counts, rates.mean(axis=0)):
+        print(f"  layer at y = {c:5.2f}: {m:6.1f} colloids; gap to the next: rate {r / gdot:.2f} gdot")
+    if not sparse.any() or not dense.any():
+        print("  every layer holds the same colloids: no sparser and denser gaps to compare")
+        return np.nan, np.nan
+    mean, se = mean_sem(rates[:, sparse].mean(axis=1) - rates[:, dense].mean(axis=1))
+    verdict = "ties the band to the layers" if abs(mean) > 3 * se else "no tie at 3 SE"
+    print(f"  sparser gaps ({pair[sparse].mean() / 2:.1f} colloids a layer) minus denser "
+          f"({pair[dense].mean() / 2:.1f}): {mean / gdot:+.2f} +- {se / gdot:.2f} gdot: {verdict}")
+    return mean / gdot, se / gdot
+
+
+def main(argv):
+    if len(argv) < 2 or len(argv) % 2:
+        raise SystemExit(__doc__)
+    for folder, t_from in zip(argv[::2], argv[1::2]):
+        try:
+            analyse(folder, float(t_from))
+        except ValueError as e:     # e.g. layers that drift or lie oblique to y
+            print(f"{Path(folder).name}: {e}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
