@@ -3,7 +3,7 @@
 mechanism): the colloids of each crystal layer normal to the gradient (y) and the solvent's
 shear rate across each gap between neighbouring layers, over a case's ordered stretch.
 
-  /usr/bin/python3 examples/fig06-strings/band_layers.py CASE_DIR FROM_TIME [CASE_DIR FROM_TIME ...]
+  /usr/bin/python3 examples/fig06-strings/band_layers.py [--out DIR] CASE_DIR FROM_TIME [CASE_DIR FROM_TIME ...]
 
 CASE_DIR is a finished case of study.py (its colloid dump and solvent profile), FROM_TIME the
 time from which it is ordered (study_analysis.py's ordering strain / gdot). Layers: the
@@ -14,7 +14,9 @@ face by the jump gdot Ly), over their distance. Per block the rate of the gaps b
 sparser half of the layers (fewer colloids than the median) and that between the denser
 half; their difference, over blocks merged into at least 4 time units' worth of strain
 correlation (blocks of 50 time units in pairs), with its SE. Prints one line per layer and
-the verdict; a difference beyond 3 SE ties the band to the layers' occupancy."""
+the verdict; a difference beyond 3 SE ties the band to the layers' occupancy. Writes
+fig08_layers.png / .csv into DIR (default .): per case, each layer's colloids and the rate
+across the gap above it, against y."""
 
 import re
 import sys
@@ -27,6 +29,7 @@ sys.path[:0] = [str(HERE.parents[1] / "python"), str(HERE)]
 
 from analyze import steps_of  # noqa: E402
 from dpdrot import mean_sem, read_ave_chunk, read_dump_cells, read_dump_frames  # noqa: E402
+from dpdrot.figure import Figure  # noqa: E402
 from dpdrot.params import R_COLLOID  # noqa: E402
 from dpdrot.readers import kept_outputs  # noqa: E402
 
@@ -108,24 +111,61 @@ def analyse(folder, t_from):
     print(f"{folder.name}: {len(ys)} frames, {len(u)} samples of {MERGE} blocks from t = {t_from:g}")
     for c, m, r in zip(centres, counts, rates.mean(axis=0)):
         print(f"  layer at y = {c:5.2f}: {m:6.1f} colloids; gap to the next: rate {r / gdot:.2f} gdot")
+    result = dict(case=folder.name, ly=ly, centres=centres, counts=counts,
+                  rate=rates.mean(axis=0) / gdot,
+                  rate_se=rates.std(axis=0, ddof=1) / np.sqrt(len(rates)) / gdot,
+                  diff=np.nan, diff_se=np.nan)
     if not sparse.any() or not dense.any():
         print("  every layer holds the same colloids: no sparser and denser gaps to compare")
-        return np.nan, np.nan
+        return result
     mean, se = mean_sem(rates[:, sparse].mean(axis=1) - rates[:, dense].mean(axis=1))
     verdict = "ties the band to the layers" if abs(mean) > 3 * se else "no tie at 3 SE"
     print(f"  sparser gaps ({pair[sparse].mean() / 2:.1f} colloids a layer) minus denser "
           f"({pair[dense].mean() / 2:.1f}): {mean / gdot:+.2f} +- {se / gdot:.2f} gdot: {verdict}")
-    return mean / gdot, se / gdot
+    return dict(result, diff=mean / gdot, diff_se=se / gdot)
+
+
+def figure(out, results):
+    """fig08_layers.png / .csv: a panel per case, its layers' colloids (bars) and the rate
+    across each gap (points at the gap's middle, on the right axis)."""
+    fig = Figure(out, "fig08_layers", "Figure 8's mechanism: the crystal's layers and the "
+                 "rate across their gaps")
+    axes = np.atleast_1d(fig.axes(ncols=len(results), figsize=(4.2 * len(results), 3.6),
+                                  squeeze=False)[0])
+    rows = []
+    for ax, r in zip(axes, results):
+        c, ly = r["centres"], r["ly"]
+        middle = (c + np.diff(np.append(c, c[0] + ly)) / 2) % ly
+        ax.bar(c, r["counts"], width=0.6, color="C0")
+        ax.set_ylim(r["counts"].min() - 4, r["counts"].max() + 2)
+        ax.set_xlabel("y (layer; gap midpoint)")
+        ax.set_ylabel("colloids in the layer", color="C0")
+        twin = ax.twinx()
+        twin.errorbar(middle, r["rate"], yerr=r["rate_se"], fmt="o", color="C3", ms=4, capsize=2)
+        twin.axhline(1.0, color="C3", lw=0.5, ls=":")
+        twin.set_ylabel("rate across the gap / gdot", color="C3")
+        ax.set_title(f"{r['case']}\nsparse - dense gaps {r['diff']:+.2f} +- {r['diff_se']:.2f} gdot",
+                     fontsize=8)
+        rows += [(r["case"], y, m, g, rate, se) for y, m, g, rate, se in
+                 zip(c, r["counts"], middle, r["rate"], r["rate_se"])]
+    fig.save(["case", "layer_y", "colloids", "gap_y", "gap_rate_over_gdot", "gap_rate_se"],
+             rows, fmt=["s", ".3f", ".2f", ".3f", ".4f", ".4f"])
 
 
 def main(argv):
+    out = Path(".")
+    if argv[:1] == ["--out"]:
+        out, argv = Path(argv[1]), argv[2:]
     if len(argv) < 2 or len(argv) % 2:
         raise SystemExit(__doc__)
+    results = []
     for folder, t_from in zip(argv[::2], argv[1::2]):
         try:
-            analyse(folder, float(t_from))
+            results.append(analyse(folder, float(t_from)))
         except ValueError as e:     # e.g. layers that drift or lie oblique to y
             print(f"{Path(folder).name}: {e}")
+    if results:
+        figure(out, results)
 
 
 if __name__ == "__main__":
