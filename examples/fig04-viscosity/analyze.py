@@ -26,8 +26,9 @@ from dpdrot.study import STRUCTURAL_TIME, structural_time  # noqa: E402
 from dpdrot.figure import (Figure, arguments, legend_outside,  # noqa: E402
                            mark_clipped_error_bars, regime)
 from dpdrot.params import ETA_S, R_COLLOID, R_HYDRO, R_HYDRO_SE  # noqa: E402
-from dpdrot.rheology import (EMPIRICAL, PHI_M, bicerano, case_file, cross_fit,  # noqa: E402
-                             end_state, green_kubo_viscosity, lees_edwards_cases,
+from dpdrot.rheology import (CRYSTALLISED, EMPIRICAL, PHI_M, bicerano, case_file,  # noqa: E402
+                             cross_fit, end_crystallinity, end_state,
+                             green_kubo_viscosity, lees_edwards_cases,
                              shear_profile, steady_state_drift, stress_parts)
 
 LABELS = {"rot": "DPD-ROT (rotation, calibrated set)", "std": "standard DPD (gammaS = 0)",
@@ -180,17 +181,22 @@ def green_kubo_main(run_dir=".", le_dir=None):
         # from three structural times after the build on (a start-up planned with a shorter
         # table is completed here), so that no start carries its build
         p = data[data[:, 0] * float(dt) >= 3 * structural_time(float(phi)), 1:10]
+        solid = end_crystallinity({"path": run / name}) if int(nc) else None
+        if solid is not None:
+            fig.say(f"{name}: solid-like colloids at the end {solid:.3f}"
+                    + (" (crystallised: not the fluid's eta)" if solid > CRYSTALLISED else ""))
         for w in GK_WINDOWS[round(float(phi), 1)]:
             eta, lags, running = green_kubo_viscosity(p, float(L) ** 3, sample, w)
             starts.setdefault((series, round(float(phi), 2), w), []).append(
                 dict(series=series, phi=float(phi_actual), phi_nominal=float(phi), window=w,
-                     eta=eta, time=p.shape[0] * sample))
+                     eta=eta, time=p.shape[0] * sample, solid=solid or 0.0))
         curves.append((series, float(phi), lags, running))
     # independent starts of one state: their mean, the error from their spread (never below
     # the runs' own) when three or more
     results = [dict(runs[0], eta=combine_replicas([r["eta"] for r in runs]),
                     phi=float(np.mean([r["phi"] for r in runs])), starts=len(runs),
-                    time=sum(r["time"] for r in runs))
+                    time=sum(r["time"] for r in runs),
+                    solid=max(r["solid"] for r in runs))
                for runs in starts.values()]
     rows = []
     for r in results:
@@ -198,6 +204,9 @@ def green_kubo_main(run_dir=".", le_dir=None):
                 f"start(s), {r['time']:.0f} time units, {r['eta'].nblocks} blocks): eta_GK = "
                 f"{r['eta'].mean:.3f} +- "
                 f"{r['eta'].sem:.3f}")
+        if r["solid"] > CRYSTALLISED:
+            text += (f" [a start crystallised (solid-like {r['solid']:.2f}): a crystal's "
+                     "frozen stress, not the fluid's eta]")
         eta_r = eta_r_se = np.nan
         if r["phi_nominal"] == 0:
             text += f"; Lees-Edwards/RPF eta_s {ETA_S:.3f} ({(r['eta'].mean - ETA_S) / r['eta'].sem:+.1f} SE)"
@@ -216,7 +225,7 @@ def green_kubo_main(run_dir=".", le_dir=None):
                              f"+- {float(le['eta_r_se'][k]):.3f} (difference {d / dse:+.1f} SE)")
         fig.say(text)
         rows.append((r["series"], r["phi"], r["window"], r["time"], r["eta"].mean, r["eta"].sem,
-                     r["eta"].nblocks, eta_r, eta_r_se, r["starts"]))
+                     r["eta"].nblocks, eta_r, eta_r_se, r["starts"], r["solid"]))
     ax = fig.axes(figsize=(5, 4))
     for series, phi, lags, running in curves:
         ax.plot(lags, running, label=f"{series} phi {phi:g}")
@@ -226,8 +235,8 @@ def green_kubo_main(run_dir=".", le_dir=None):
     ax.set_ylabel("V/(10 kT) int_0^t <P(0):P(t)> dt")
     ax.legend(fontsize=7)
     fig.save(["series", "phi", "window", "time_units", "eta", "eta_se", "nblocks", "eta_r",
-              "eta_r_se", "starts"], rows,
-             fmt=["s", ".5f", "g", ".0f", ".5g", ".3g", "d", ".5g", ".3g", "d"])
+              "eta_r_se", "starts", "max_solid_like"], rows,
+             fmt=["s", ".5f", "g", ".0f", ".5g", ".3g", "d", ".5g", ".3g", "d", ".3f"])
     return rows
 
 
@@ -306,6 +315,7 @@ def low_pe_points(cases):
         points.append(dict(L=L, phi_nominal=phi_nominal, Pe=Pe, starts=len(runs),
                            gdot=runs[0]["gdot"], N1=normal["N1"], N2=normal["N2"],
                            core_hours=sum(run_core_seconds(c) for c in runs) / 3600,
+                           solid=max(end_crystallinity(c) or 0.0 for c in runs),
                            phi=float(np.mean([c["phi"] for c in runs])), eta_r=eta_r,
                            eta_r_se=eta_r_se, time=sum(c["time"] for c in runs),
                            spread=(float(np.std([c["eta"] for c in runs], ddof=1)) / sol["eta"]
@@ -341,7 +351,10 @@ def low_pe_main(run_dir="."):
                 f"Bicerano {st['bicerano']:.3f} ({100 * (st['eta_r'] / st['bicerano'] - 1):+.1f} %, "
                 f"{(st['eta_r'] - st['bicerano']) / st['eta_r_se']:+.1f} SE); "
                 + (f"against Pe {st['next_Pe']:g}: {st['low_diff_se']:+.1f} SE, {verdict}"
-                   if st["plateau"] is not None else verdict))
+                   if st["plateau"] is not None else verdict)
+                + f"; end solid-like colloids up to {st['solid']:.3f}"
+                + (" (a start crystallised: not the fluid's eta0)" if st["solid"] > CRYSTALLISED
+                   else ""))
     ax = fig.axes(figsize=(8, 4.2))
     x = np.linspace(0, 0.62, 200)
     for (name, fn), ls in zip(EMPIRICAL.items(), ("-", "--", "-.", ":")):
@@ -368,7 +381,7 @@ def low_pe_main(run_dir="."):
                 f"{q['N1'].sem / q['gdot']**2:.3g})")
     columns = ["L", "phi", "phi_nominal", "Pe", "starts", "time_units", "eta_r", "eta_r_se",
                "start_spread", "lowest_Pe", "plateau_diff_se", "plateau", "bicerano",
-               "shear_rate", "N1", "N1_se", "N2", "N2_se", "core_hours"]
+               "shear_rate", "N1", "N1_se", "N2", "N2_se", "core_hours", "max_solid_like"]
     rows = []
     for q in points:
         st = next(st for st in states if st["L"] == q["L"] and st["phi_nominal"] == q["phi_nominal"])
@@ -378,9 +391,10 @@ def low_pe_main(run_dir="."):
                      st["low_diff_se"] if lowest else np.nan,
                      int(st["plateau"]) if lowest and st["plateau"] is not None else -1,
                      float(bicerano(q["phi"])), q["gdot"], q["N1"].mean, q["N1"].sem,
-                     q["N2"].mean, q["N2"].sem, q["core_hours"]))
+                     q["N2"].mean, q["N2"].sem, q["core_hours"], q["solid"]))
     fig.save(columns, rows, fmt=["g", ".5f", "g", "g", "d", "d", ".5g", ".3g", ".3g", "d",
-                                 ".2f", "d", ".5g", ".6g", ".5g", ".3g", ".5g", ".3g", ".3f"])
+                                 ".2f", "d", ".5g", ".6g", ".5g", ".3g", ".5g", ".3g", ".3f",
+                                 ".3f"])
     return points, states
 
 

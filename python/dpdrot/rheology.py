@@ -213,6 +213,23 @@ def end_state(case):
             q6 / bond_order_random(bonds)[0])
 
 
+# a case whose final frame has more solid-like colloids than this has crystallised (the
+# disordered builds hold 0-0.5 %, a glass at phi 0.6 up to 3 %): its viscosity is not the
+# fluid's
+CRYSTALLISED = 0.1
+
+
+def end_crystallinity(case):
+    """The fraction of solid-like colloids (structure.local_crystallinity, ten Wolde's) in a
+    case's final frame (final_<tag>.dump), or None without one."""
+    from .structure import BOND_CUT, local_crystallinity
+    dump = case_file(case, "final", ".dump")
+    if not dump.exists():
+        return None
+    x = read_dump_frames(dump, ["x", "y", "z"])[-1]
+    return local_crystallinity(x, read_dump_cells(dump)[-1], BOND_CUT * R_COLLOID).solid_fraction
+
+
 def shear_profile(case):
     """The streaming velocity v_x(y) of all atoms (profile_<tag>.dat, blocks of 50 time
     units) against the imposed line, as flow.lees_edwards_banding in units of gdot L
