@@ -13,8 +13,14 @@ interpolated at the two layers' y (the periodic profile continued across the Lee
 face by the jump gdot Ly), over their distance. Per block the rate of the gaps between the
 sparser half of the layers (fewer colloids than the median) and that between the denser
 half; their difference, over blocks merged into at least 4 time units' worth of strain
-correlation (blocks of 50 time units in pairs), with its SE. Prints one line per layer and
-the verdict; a difference beyond 3 SE ties the band to the layers' occupancy. Writes
+correlation (blocks of 50 time units in pairs, not tested for correlation), with its SE.
+A gap is sparse when both its layers hold fewer colloids than the layers' median, dense
+when both hold more. Since the band is one smooth wave in y, any two halves of the layers
+may differ in rate; the pattern test is against the circular shifts of the occupancy over
+the layers: the measured alignment's difference ranked among all of them (rank 1 of n:
+the largest). The gap rates are of the solvent profile's slabs (one time unit of y each,
+against a layer spacing of about 1.7), so neighbouring gaps are smoothed together.
+Prints one line per layer and the verdict. Writes
 fig08_layers.png / .csv into DIR (default .): per case, each layer's colloids and the rate
 across the gap above it, against y."""
 
@@ -28,6 +34,7 @@ HERE = Path(__file__).resolve().parent
 sys.path[:0] = [str(HERE.parents[1] / "python"), str(HERE)]
 
 from analyze import steps_of  # noqa: E402
+from study_analysis import BLOCK  # noqa: E402  (in.fig06's profile blocks, time units)
 from dpdrot import mean_sem, read_ave_chunk, read_dump_cells, read_dump_frames  # noqa: E402
 from dpdrot.figure import Figure  # noqa: E402
 from dpdrot.params import R_COLLOID  # noqa: E402
@@ -41,6 +48,7 @@ def layers_of(ys, ly):
     """(centres, colloids per frame) of the occupied runs of the y histogram (ys: frames,
     colloids), periodic in ly."""
     nbin = int(round(ly / FINE))
+    width = ly / nbin
     hist = sum(np.histogram(np.mod(y, ly), bins=nbin, range=(0, ly))[0] for y in ys) / len(ys)
     occupied = hist > 0.5
     if occupied.all():
@@ -56,7 +64,7 @@ def layers_of(ys, ly):
             run = []
     if run:
         runs.append(run)
-    if max(len(r) for r in runs) * FINE > 2 * R_COLLOID:
+    if max(len(r) for r in runs) * width > 2 * R_COLLOID:
         raise ValueError("an occupied run of the y histogram is wider than a diameter: the "
                          "layers are not resolved over the stretch")
     centres, counts = [], []
@@ -64,10 +72,32 @@ def layers_of(ys, ly):
         # unwrap a run across the face before its mean
         idx = np.array(r, dtype=float)
         idx[idx < idx[0]] += nbin
-        centres.append((np.average(idx + 0.5, weights=hist[r]) * FINE) % ly)
+        centres.append((np.average(idx + 0.5, weights=hist[r]) * width) % ly)
         counts.append(hist[r].sum())
     k = np.argsort(centres)
     return np.array(centres)[k], np.array(counts)[k]
+
+
+def sparse_minus_dense(rates, counts):
+    """Per sample, the mean rate of the gaps between two layers below the layers' median
+    occupancy minus that between two above it (rates: samples, gaps; gap k from layer k to
+    k + 1), or None when either set is empty."""
+    following = np.roll(counts, -1)
+    median = np.median(counts)
+    sparse = (counts < median) & (following < median)
+    dense = (counts > median) & (following > median)
+    if not sparse.any() or not dense.any():
+        return None
+    return rates[:, sparse].mean(axis=1) - rates[:, dense].mean(axis=1)
+
+
+def shift_rank(rates, counts):
+    """(rank, n): the measured difference's place, largest first, among the n circular
+    shifts of the occupancy over the layers (shifts with no sparse or dense gap left out)."""
+    diffs = [d.mean() for d in (sparse_minus_dense(rates, np.roll(counts, k))
+                                for k in range(len(counts))) if d is not None]
+    measured = sparse_minus_dense(rates, counts).mean()
+    return 1 + sum(d > measured for d in diffs), len(diffs)
 
 
 def gap_rates(y_bins, u_blocks, centres, ly, gdot):
@@ -95,7 +125,8 @@ def analyse(folder, t_from):
         raise ValueError(f"no frame from t = {t_from:g} (the run ends at {steps[-1] * dt:g})")
     centres, counts = layers_of(ys, ly)
     psteps, cols, data = read_ave_chunk(folder / f"usol_{tag}.dat")
-    pkeep = np.asarray(psteps) * dt > t_from
+    # a block is stamped at its end: the first kept one begins at t_from or later
+    pkeep = np.asarray(psteps) * dt - BLOCK >= t_from - 1e-9
     y_bins = data[0, :, cols.index("Coord1")] * ly
     u = data[pkeep][:, :, cols.index("vx")]
     n = len(u) // MERGE * MERGE
@@ -104,10 +135,6 @@ def analyse(folder, t_from):
         raise ValueError(f"{len(u)} profile samples of {MERGE} blocks from t = {t_from:g}: "
                          "fewer than two")
     rates = gap_rates(y_bins, u, centres, ly, gdot)
-    # a gap belongs to the sparser half when both its layers do
-    pair = np.append(counts[1:], counts[0]) + counts
-    sparse = pair < np.median(pair)
-    dense = pair > np.median(pair)
     print(f"{folder.name}: {len(ys)} frames, {len(u)} samples of {MERGE} blocks from t = {t_from:g}")
     for c, m, r in zip(centres, counts, rates.mean(axis=0)):
         print(f"  layer at y = {c:5.2f}: {m:6.1f} colloids; gap to the next: rate {r / gdot:.2f} gdot")
@@ -115,14 +142,17 @@ def analyse(folder, t_from):
                   rate=rates.mean(axis=0) / gdot,
                   rate_se=rates.std(axis=0, ddof=1) / np.sqrt(len(rates)) / gdot,
                   diff=np.nan, diff_se=np.nan)
-    if not sparse.any() or not dense.any():
-        print("  every layer holds the same colloids: no sparser and denser gaps to compare")
+    diff = sparse_minus_dense(rates, counts)
+    if diff is None:
+        print("  no gap between two layers on the same side of the median occupancy")
         return result
-    mean, se = mean_sem(rates[:, sparse].mean(axis=1) - rates[:, dense].mean(axis=1))
-    verdict = "ties the band to the layers" if abs(mean) > 3 * se else "no tie at 3 SE"
-    print(f"  sparser gaps ({pair[sparse].mean() / 2:.1f} colloids a layer) minus denser "
-          f"({pair[dense].mean() / 2:.1f}): {mean / gdot:+.2f} +- {se / gdot:.2f} gdot: {verdict}")
-    return dict(result, diff=mean / gdot, diff_se=se / gdot)
+    mean, se = mean_sem(diff)
+    rank, shifts = shift_rank(rates, counts)
+    print(f"  gaps between sparser layers (below the median {np.median(counts):.1f} colloids) "
+          f"minus between denser: {mean / gdot:+.2f} +- {se / gdot:.2f} gdot "
+          f"({abs(mean) / se:.1f} SE of the block noise); the occupancy's alignment ranks "
+          f"{rank} of its {shifts} circular shifts")
+    return dict(result, diff=mean / gdot, diff_se=se / gdot, rank=rank, shifts=shifts)
 
 
 def figure(out, results):
@@ -144,8 +174,8 @@ def figure(out, results):
         twin.errorbar(middle, r["rate"], yerr=r["rate_se"], fmt="o", color="C3", ms=4, capsize=2)
         twin.axhline(1.0, color="C3", lw=0.5, ls=":")
         twin.set_ylabel("rate across the gap / gdot", color="C3")
-        ax.set_title(f"{r['case']}\nsparse - dense gaps {r['diff']:+.2f} +- {r['diff_se']:.2f} gdot",
-                     fontsize=8)
+        ax.set_title(f"{r['case']}\nsparse - dense gaps {r['diff']:+.2f} +- {r['diff_se']:.2f} "
+                     f"gdot, shift rank {r.get('rank', '-')}/{r.get('shifts', '-')}", fontsize=8)
         rows += [(r["case"], y, m, g, rate, se) for y, m, g, rate, se in
                  zip(c, r["counts"], middle, r["rate"], r["rate_se"])]
     fig.save(["case", "layer_y", "colloids", "gap_y", "gap_rate_over_gdot", "gap_rate_se"],
