@@ -88,7 +88,7 @@ def box_series(out, cases):
                   "suspension": HASIMOTO_XI * KT / (6 * np.pi * ETA_S * float(bicerano(phi)))}
         d_inf = d_inf_se = b = b_se = np.nan
         # caged in some box (R^2 / (6 D_L) beyond the time sampled): no diffusion to fit
-        caged = bool(np.any(R_COLLOID**2 / (6 * d) > sampled))
+        caged = bool(np.any((d <= 0) | (R_COLLOID**2 / (6 * np.abs(d)) > sampled)))
         if len(pts) >= 2 and not caged:
             (slope, d_inf), cov = np.polyfit(1 / L, d, 1, w=1 / se, cov="unscaled")
             d_inf_se, b, b_se = np.sqrt(cov[1, 1]), -slope, np.sqrt(cov[0, 0])

@@ -185,6 +185,9 @@ def green_kubo_main(run_dir=".", le_dir=None):
         if solid is not None:
             fig.say(f"{name}: solid-like colloids at the end {solid:.3f}"
                     + (" (crystallised: not the fluid's eta)" if solid > CRYSTALLISED else ""))
+        if round(float(phi), 1) not in GK_WINDOWS:
+            raise SystemExit(f"fig04 Green-Kubo: no windows for phi {phi} (GK_WINDOWS: "
+                             f"{', '.join(map(str, GK_WINDOWS))})")
         for w in GK_WINDOWS[round(float(phi), 1)]:
             eta, lags, running = green_kubo_viscosity(p, float(L) ** 3, sample, w)
             starts.setdefault((series, round(float(phi), 2), w), []).append(

@@ -154,7 +154,7 @@ def plan(name):
         return solvent + [c for state in order for c in low_pe_cases(*state)]
     if name == "green-kubo-dense":
         # begun with three structural times of the table then (266 and 109): the analysis
-        # takes its start-up and window from the runs' own autocorrelation
+        # drops each series up to three structural times of the present table after its build
         return [dict(series="rot", phi=phi, Pe=0, dt=DT, L=10, time=time, equil=equil,
                      **({"start": k, **start_seeds(k)} if k > 1 else {}))
                 for phi, time, equil in ((0.5, 12000, 798), (0.4, 6000, 327)) for k in (1, 2, 3)]
