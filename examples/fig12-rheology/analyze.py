@@ -16,7 +16,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from dpdrot import BlockStats, combine_replicas, mean_sem, ratio_error, read_csv  # noqa: E402
 from dpdrot.figure import (Figure, arguments, legend_outside,  # noqa: E402
                            mark_clipped_error_bars, regime)
-from dpdrot.rheology import (bicerano, cross_fit, end_state, lees_edwards_cases,  # noqa: E402
+from dpdrot.rheology import (CRYSTALLISED, bicerano, cross_fit, end_crystallinity,  # noqa: E402
+                             end_state, lees_edwards_cases,
                              poiseuille_local_rheology, steady_state_drift, zero_shear_law)
 
 from dpdrot.params import D0, ETA_S, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
@@ -24,6 +25,10 @@ from dpdrot.params import D0, ETA_S, R_COLLOID, SOLVENT_DENSITY  # noqa: E402
 # the zero-shear plateau of the normal-stress coefficients: the points at or below this Pe
 PE_PLATEAU = 1.0
 MARKERS = {0.3: "o", 0.5: "s"}
+
+
+def _or_nan(value):
+    return np.nan if value is None else value
 
 
 def sign_word(mean, se):
@@ -248,10 +253,13 @@ def main(run_dir=".", mode="quick", rpf_dir=None, low_pe_csv=None):
                     f"{drift:+.2f} +- {drift_se:.2f} ({drift / drift_se:+.1f} SE)" +
                     (" NOT STEADY" if abs(drift) > 3 * drift_se else ""))
             c["end"] = end_state(c)
+            c["solid"] = end_crystallinity(c)
             if c["end"] is not None:
                 fig.say(f"phi {c['phi']:.3f} Pe {c['Pe']:g}: end state: x-strings "
                         f"{c['end'][0]:.2f} of the colloids (z-strings {c['end'][1]:.2f}), "
-                        f"Q6 / random {c['end'][2]:.1f}")
+                        f"Q6 / random {c['end'][2]:.1f}, solid-like {c['solid']:.3f}"
+                        + (" (crystallised: not the fluid's viscosity)"
+                           if c["solid"] > CRYSTALLISED else ""))
             fig.say(f"phi {c['phi']:.3f} Pe {c['Pe']:g} (gdot {c['gdot']:.4g}, gdot dt "
                     f"{c['gdot'] * c['dt']:.2g}, {c['time']} t.u.): eta_r = {c['eta_r']:.3f} +- "
                     f"{c['eta_r_se']:.3f}; N1/(eta_s gdot) = {c['N1_r']:+.2f} +- {c['N1_r_se']:.2f}, "
@@ -330,14 +338,15 @@ def main(run_dir=".", mode="quick", rpf_dir=None, low_pe_csv=None):
             "thinning at phi ~ 0.3")
     columns = ["phi", "Pe", "shear_rate", "dt", "time_units", "eta_r", "eta_r_se", "N1_r",
                "N1_r_se", "N2_r", "N2_r_se", "Psi1", "Psi1_se", "Psi2", "Psi2_se", "T_sol",
-               "T_col", "drift", "drift_se", "x_strings", "z_strings", "q6_ratio"]
+               "T_col", "drift", "drift_se", "x_strings", "z_strings", "q6_ratio", "solid_like"]
     table = [(0.0, sol["Pe"], sol["gdot"], sol["dt"], sol["time"], 1.0, 0.0, sol["N1_r"],
               sol["N1_r_se"], sol["N2_r"], sol["N2_r_se"], sol["Psi1"], sol["Psi1_se"],
-              sol["Psi2"], sol["Psi2_se"], sol["t_sol"].mean, 0.0, 0.0, 0.0, *[np.nan] * 3)]
+              sol["Psi2"], sol["Psi2_se"], sol["t_sol"].mean, 0.0, 0.0, 0.0, *[np.nan] * 4)]
     table += [(c["phi"], c["Pe"], c["gdot"], c["dt"], c["time"], c["eta_r"], c["eta_r_se"],
               c["N1_r"], c["N1_r_se"], c["N2_r"], c["N2_r_se"], c["Psi1"], c["Psi1_se"],
               c["Psi2"], c["Psi2_se"], c["t_sol"].mean, c["t_col"].mean,
-              c["drift"], c["drift_se"], *(end_state(c) or [np.nan] * 3)) for c in rows]
+              c["drift"], c["drift_se"], *(end_state(c) or [np.nan] * 3),
+              _or_nan(c["solid"] if "solid" in c else end_crystallinity(c))) for c in rows]
     fig.save(columns, table)
     if poiseuille:
         fig.table("poiseuille", POISEUILLE_COLUMNS, poiseuille)
