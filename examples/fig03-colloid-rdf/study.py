@@ -36,7 +36,9 @@ from analyze import frame_time, long_time_diffusion, main as rdf_figure, sampled
 from dpdrot.figure import Figure, legend_outside  # noqa: E402
 from dpdrot.hydro import HASIMOTO_XI  # noqa: E402
 from dpdrot.params import D0, ETA_S, KT, R_COLLOID  # noqa: E402
-from dpdrot.rheology import bicerano  # noqa: E402
+from dpdrot.readers import read_dump_cells, read_dump_frames  # noqa: E402
+from dpdrot.rheology import CRYSTALLISED, bicerano  # noqa: E402
+from dpdrot.structure import BOND_CUT, local_crystallinity  # noqa: E402
 from dpdrot.study import (GLASS_REST_EQUIL, GLASS_REST_TIME, STRUCTURAL_TIME,  # noqa: E402
                           figure_study, study_dir)
 
@@ -77,10 +79,17 @@ def box_series(out, cases):
             dump = out / tag(dict(phi=phi, L=L)) / f"colloids_phi{phi:g}.dump"
             if (dump.parent / "done").exists() and dump.exists():
                 d, se = long_time_diffusion(dump, frame_time(dump))
-                pts.append((L, d, se, sampled_time(dump)))
+                # a crystallising sample's D_L is not the fluid's (phi 0.5 crystallises at
+                # rest within 12 000 time units, doc/calibration.md)
+                x, cell = read_dump_frames(dump, ["x", "y", "z"])[-1], read_dump_cells(dump)[-1]
+                solid = local_crystallinity(x, cell, BOND_CUT * R_COLLOID).solid_fraction
+                if solid > CRYSTALLISED:
+                    fig.say(f"phi {phi:g}, L = {L:g}: {solid:.2f} of the colloids solid-like at "
+                            "the end: crystallising, D_L not the fluid's")
+                pts.append((L, d, se, sampled_time(dump), solid))
         if not pts:
             continue
-        L, d, se, sampled = (np.array(v, dtype=float) for v in zip(*pts))
+        L, d, se, sampled, solid = (np.array(v, dtype=float) for v in zip(*pts))
         colour = f"C{k}"
         ax.errorbar(1 / L, d / D0, yerr=se / D0, fmt="o", color=colour, capsize=2,
                     label=f"phi {phi:g}")
@@ -101,7 +110,7 @@ def box_series(out, cases):
                 f" (eta_s, {(b - slopes['solvent']) / b_se:+.1f} SE) and "
                 f"{slopes['suspension'] / D0:.3f} (eta0_r eta_s, "
                 f"{(b - slopes['suspension']) / b_se:+.1f} SE)")
-        for l, x, e, t in zip(L, d, se, sampled):
+        for l, x, e, t, sl in zip(L, d, se, sampled, solid):
             tau = R_COLLOID**2 / (6 * x)
             if tau > t:
                 fig.say(f"phi {phi:g}, L = {l:g}: R^2 / (6 D_L) = {tau:.0f} exceeds the "
@@ -110,7 +119,7 @@ def box_series(out, cases):
             rows.append((phi, l, t, x / D0, e / D0,
                          (x + slopes["solvent"] / l) / D0, (x + slopes["suspension"] / l) / D0,
                          d_inf / D0, d_inf_se / D0, b / D0, b_se / D0,
-                         slopes["solvent"] / D0, slopes["suspension"] / D0))
+                         slopes["solvent"] / D0, slopes["suspension"] / D0, sl))
     ax.set_xlabel("1 / L")
     ax.set_ylabel("D_L / D0")
     ax.set_title("Long-time self-diffusion against the box, lines: D_inf - b/L", fontsize=9)
@@ -118,7 +127,8 @@ def box_series(out, cases):
     legend_outside(ax)
     fig.save(["phi", "L", "sampled_time", "D_L_over_D0", "D_L_over_D0_se", "yeh_hummer_solvent",
               "yeh_hummer_suspension", "D_inf_over_D0", "D_inf_over_D0_se", "slope_over_D0",
-              "slope_over_D0_se", "yh_slope_solvent_over_D0", "yh_slope_suspension_over_D0"],
+              "slope_over_D0_se", "yh_slope_solvent_over_D0", "yh_slope_suspension_over_D0",
+              "solid_like_end"],
              rows)
     return rows
 
