@@ -27,7 +27,7 @@ from dpdrot.figure import (Figure, arguments, legend_outside,  # noqa: E402
                            mark_clipped_error_bars, regime)
 from dpdrot.params import ETA_S, R_COLLOID, R_HYDRO, R_HYDRO_SE  # noqa: E402
 from dpdrot.rheology import (CRYSTALLISED, EMPIRICAL, PHI_M, bicerano, case_file,  # noqa: E402
-                             cross_fit, end_crystallinity, end_state,
+                             crystallisation_onset, cross_fit, end_crystallinity, end_state,
                              green_kubo_viscosity, lees_edwards_cases,
                              shear_profile, steady_state_drift, stress_parts)
 
@@ -319,6 +319,8 @@ def low_pe_points(cases):
                            gdot=runs[0]["gdot"], N1=normal["N1"], N2=normal["N2"],
                            core_hours=sum(run_core_seconds(c) for c in runs) / 3600,
                            solid=max(end_crystallinity(c) or 0.0 for c in runs),
+                           onset=min((t for t in (crystallisation_onset(c, c["dt"]) for c in runs)
+                                      if t is not None), default=np.nan),
                            phi=float(np.mean([c["phi"] for c in runs])), eta_r=eta_r,
                            eta_r_se=eta_r_se, time=sum(c["time"] for c in runs),
                            spread=(float(np.std([c["eta"] for c in runs], ddof=1)) / sol["eta"]
@@ -356,6 +358,8 @@ def low_pe_main(run_dir="."):
                 + (f"against Pe {st['next_Pe']:g}: {st['low_diff_se']:+.1f} SE, {verdict}"
                    if st["plateau"] is not None else verdict)
                 + f"; end solid-like colloids up to {st['solid']:.3f}"
+                + (f", the first start to crystallise at t = {st['onset']:.0f}"
+                   if np.isfinite(st["onset"]) else "")
                 + (" (a start crystallised: not the fluid's eta0)" if st["solid"] > CRYSTALLISED
                    else ""))
     ax = fig.axes(figsize=(8, 4.2))

@@ -63,6 +63,13 @@ def _dump_steps(lines) -> list[int]:
     return [int(lines[i + 1]) for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
 
 
+def read_dump_steps(path) -> np.ndarray:
+    """The steps of a dump's frames that belong to the trajectory (those read_dump_frames
+    keeps: kept_outputs)."""
+    steps = _dump_steps(Path(path).read_text().splitlines())
+    return np.array([steps[k] for k in kept_outputs(steps)], dtype=int)
+
+
 def read_dump_frames(path, columns):
     """All frames of an id-sorted 'custom' dump as an array (frames, atoms, len(columns));
     a repeated step supersedes the frames from it on (kept_outputs)."""

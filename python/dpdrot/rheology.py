@@ -1,6 +1,7 @@
 """Empirical zero-shear relative viscosities of hard-sphere suspensions (the paper's
 eqs 14-17, maximum packing phi_m = 0.65) and the Lees-Edwards viscosity estimate."""
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -229,6 +230,23 @@ def end_crystallinity(case):
         return None
     x = read_dump_frames(dump, ["x", "y", "z"])[-1]
     return local_crystallinity(x, read_dump_cells(dump)[-1], BOND_CUT * R_COLLOID).solid_fraction
+
+
+def crystallisation_onset(case, dt: float):
+    """The time (time units from step 0) of the first frame of a case's colloid dump
+    (colloids_<tag>.dump, couette_stress.lmp) with more solid-like colloids than
+    CRYSTALLISED, inf if none has, None without the dump."""
+    from .readers import read_dump_steps
+    from .structure import BOND_CUT, local_crystallinity
+    dump = case_file(case, "colloids", ".dump")
+    if not dump.exists():
+        return None
+    frames = zip(read_dump_steps(dump), read_dump_frames(dump, ["x", "y", "z"]),
+                 read_dump_cells(dump))
+    for step, x, cell in frames:
+        if local_crystallinity(x, cell, BOND_CUT * R_COLLOID).solid_fraction > CRYSTALLISED:
+            return float(step) * dt
+    return math.inf
 
 
 def shear_profile(case):
