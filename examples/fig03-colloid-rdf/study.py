@@ -80,7 +80,7 @@ def box_series(out, cases):
             if (dump.parent / "done").exists() and dump.exists():
                 d, se = long_time_diffusion(dump, frame_time(dump))
                 # a crystallising sample's D_L is not the fluid's (phi 0.5 crystallises at
-                # rest within 12 000 time units, doc/calibration.md)
+                # rest within 1000-2900 time units at L = 10, doc/calibration.md)
                 x, cell = read_dump_frames(dump, ["x", "y", "z"])[-1], read_dump_cells(dump)[-1]
                 solid = local_crystallinity(x, cell, BOND_CUT * R_COLLOID).solid_fraction
                 if solid > CRYSTALLISED:

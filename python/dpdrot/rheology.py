@@ -216,7 +216,7 @@ def end_state(case):
 
 # a case whose final frame has more solid-like colloids than this has crystallised: the
 # disordered builds hold 0-0.5 %, a glass at phi 0.6 up to 5 %, a phi 0.5 fluid at rest
-# 0.8 % on average (129 builds at 350 time units, one at 21 %), a crystallised one 76-78 %
+# 0.8 % on average (129 builds at 350 time units, one at 21 %), a crystallised one 76-84 %
 # (doc/calibration.md); its viscosity is not the fluid's
 CRYSTALLISED = 0.1
 
