@@ -319,8 +319,9 @@ def low_pe_points(cases):
                            gdot=runs[0]["gdot"], N1=normal["N1"], N2=normal["N2"],
                            core_hours=sum(run_core_seconds(c) for c in runs) / 3600,
                            solid=max(end_crystallinity(c) or 0.0 for c in runs),
-                           onset=min((t for t in (crystallisation_onset(c, c["dt"]) for c in runs)
-                                      if t is not None), default=np.nan),
+                           onset=min((t for t in (crystallisation_onset(c, c.get("dt", np.nan))
+                                                  for c in runs) if t is not None),
+                                     default=np.nan),
                            phi=float(np.mean([c["phi"] for c in runs])), eta_r=eta_r,
                            eta_r_se=eta_r_se, time=sum(c["time"] for c in runs),
                            spread=(float(np.std([c["eta"] for c in runs], ddof=1)) / sol["eta"]
