@@ -36,9 +36,7 @@ from analyze import frame_time, long_time_diffusion, main as rdf_figure, sampled
 from dpdrot.figure import Figure, legend_outside  # noqa: E402
 from dpdrot.hydro import HASIMOTO_XI  # noqa: E402
 from dpdrot.params import D0, ETA_S, KT, R_COLLOID  # noqa: E402
-from dpdrot.readers import read_dump_cells, read_dump_frames  # noqa: E402
-from dpdrot.rheology import CRYSTALLISED, bicerano  # noqa: E402
-from dpdrot.structure import BOND_CUT, local_crystallinity  # noqa: E402
+from dpdrot.rheology import CRYSTALLISED, bicerano, last_frame_crystallinity  # noqa: E402
 from dpdrot.study import (GLASS_REST_EQUIL, GLASS_REST_TIME, STRUCTURAL_TIME,  # noqa: E402
                           figure_study, study_dir)
 
@@ -81,8 +79,7 @@ def box_series(out, cases):
                 d, se = long_time_diffusion(dump, frame_time(dump))
                 # a crystallising sample's D_L is not the fluid's (phi 0.5 crystallises at
                 # rest within 1000-2900 time units at L = 10, doc/calibration.md)
-                x, cell = read_dump_frames(dump, ["x", "y", "z"])[-1], read_dump_cells(dump)[-1]
-                solid = local_crystallinity(x, cell, BOND_CUT * R_COLLOID).solid_fraction
+                solid = last_frame_crystallinity(dump)
                 if solid > CRYSTALLISED:
                     fig.say(f"phi {phi:g}, L = {L:g}: {solid:.2f} of the colloids solid-like at "
                             "the end: crystallising, D_L not the fluid's")

@@ -11,7 +11,6 @@ along the flow (find_strings).
 in.fig09 writes no colloid dump during a run, so this gives the end state only, not the
 strain at which a channel ordered."""
 
-import json
 import sys
 from collections import defaultdict
 from pathlib import Path
@@ -25,7 +24,7 @@ from dpdrot import read_dump_cells, read_dump_frames  # noqa: E402
 from dpdrot.figure import write_csv  # noqa: E402
 from dpdrot.params import R_COLLOID  # noqa: E402
 from dpdrot.rheology import CRYSTALLISED  # noqa: E402
-from dpdrot.runner import run_deck  # noqa: E402
+from dpdrot.runner import _newest_restart as newest_restart, run_deck  # noqa: E402
 from dpdrot.structure import BOND_CUT, find_strings, local_crystallinity  # noqa: E402
 from dpdrot.study import study_dir  # noqa: E402
 
@@ -36,17 +35,11 @@ write_dump all custom end.dump id type x y z modify sort id
 """
 
 
-def newest_restart(case: Path) -> tuple[Path, float]:
-    """(restart file, its time) of the runner's newest complete restart slot."""
-    slots = [json.loads(p.read_text()) for p in case.glob("restart[01].json")]
-    if not slots:
-        raise FileNotFoundError(f"{case}: no complete restart")
-    newest = max(slots, key=lambda s: s["time"])
-    return case / f"restart{newest['slot']}", float(newest["time"])
-
-
 def end_structure(case: Path) -> dict:
-    restart, time = newest_restart(case)
+    state = newest_restart(case)         # the runner's own choice of slot
+    if state is None:
+        raise FileNotFoundError(f"{case}: no complete restart")
+    restart, time = case / f"restart{state['slot']}", float(state["time"])
     # beside the cases, not in one (a case's folder holds only what its runner writes)
     work = case.parent / "end_structure" / case.name
     run_deck(DECK, work, variables={"restart": restart}, log="log.end_structure")

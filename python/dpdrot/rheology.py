@@ -221,15 +221,19 @@ def end_state(case):
 CRYSTALLISED = 0.1
 
 
-def end_crystallinity(case):
-    """The fraction of solid-like colloids (structure.local_crystallinity, ten Wolde's) in a
-    case's final frame (final_<tag>.dump), or None without one."""
+def last_frame_crystallinity(dump) -> float:
+    """The fraction of solid-like colloids (structure.local_crystallinity, ten Wolde's) in
+    the last frame of a colloid dump."""
     from .structure import BOND_CUT, local_crystallinity
-    dump = case_file(case, "final", ".dump")
-    if not dump.exists():
-        return None
     x = read_dump_frames(dump, ["x", "y", "z"])[-1]
     return local_crystallinity(x, read_dump_cells(dump)[-1], BOND_CUT * R_COLLOID).solid_fraction
+
+
+def end_crystallinity(case):
+    """last_frame_crystallinity of a case's final frame (final_<tag>.dump), or None without
+    one."""
+    dump = case_file(case, "final", ".dump")
+    return last_frame_crystallinity(dump) if dump.exists() else None
 
 
 def crystallisation_onset(case, dt: float):
